@@ -1,0 +1,111 @@
+#include "pssm/IO/ImageIO.h"
+
+#include <itkImageFileReader.h>
+#include <itkImageFileWriter.h>
+#include <itkImageIOFactory.h>
+#include <itkImageRegionConstIterator.h>
+#include <itkMetaImageIOFactory.h>
+#include <itkNiftiImageIOFactory.h>
+#include <itkNrrdImageIOFactory.h>
+
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+
+#include "pssm/Common/AtomicFile.h"
+#include "pssm/Common/Exceptions.h"
+
+namespace pssm {
+
+void registerImageIOFactories() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    itk::NrrdImageIOFactory::RegisterOneFactory();
+    itk::NiftiImageIOFactory::RegisterOneFactory();
+    itk::MetaImageIOFactory::RegisterOneFactory();
+  });
+}
+
+static itk::ImageIOBase::Pointer openIO(const std::string& path) {
+  registerImageIOFactories();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw IOError(path + ": image file does not exist");
+  auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::IOFileModeEnum::ReadMode);
+  if (!io) throw IOError(path + ": not a readable image (supported: .nrrd .nhdr .nii .nii.gz .mha .mhd)");
+  try {
+    io->SetFileName(path);
+    io->ReadImageInformation();
+  } catch (const itk::ExceptionObject& e) {
+    throw IOError(path + ": cannot read image header: " + e.GetDescription());
+  }
+  return io;
+}
+
+ImageInfo readImageInfo(const std::string& path) {
+  auto io = openIO(path);
+  ImageInfo info;
+  info.dimension = io->GetNumberOfDimensions();
+  for (unsigned d = 0; d < std::min(3u, info.dimension); ++d) {
+    info.size[d] = io->GetDimensions(d);
+    info.spacing[d] = io->GetSpacing(d);
+    info.origin[d] = io->GetOrigin(d);
+  }
+  info.pixelType = itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType());
+  if (io->GetNumberOfComponents() != 1) info.pixelType += " x" + std::to_string(io->GetNumberOfComponents());
+  return info;
+}
+
+template <unsigned D>
+typename FloatImage<D>::Pointer readImage(const std::string& path) {
+  auto io = openIO(path);
+  unsigned dim = io->GetNumberOfDimensions();
+  // a 3D file whose last axis has one slice is accepted as 2D
+  bool ok = dim == D || (D == 2 && dim == 3 && io->GetDimensions(2) == 1);
+  if (!ok)
+    throw IOError(path + ": image is " + std::to_string(dim) + "D, expected " + std::to_string(D) + "D");
+  if (io->GetNumberOfComponents() != 1)
+    throw IOError(path + ": image has " + std::to_string(io->GetNumberOfComponents()) +
+                  " components per voxel; a scalar image is expected");
+  using Reader = itk::ImageFileReader<FloatImage<D>>;
+  auto reader = Reader::New();
+  reader->SetFileName(path);
+  try {
+    reader->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw IOError(path + ": cannot read image: " + e.GetDescription());
+  }
+  typename FloatImage<D>::Pointer img = reader->GetOutput();
+  img->DisconnectPipeline();
+  itk::ImageRegionConstIterator<FloatImage<D>> it(img, img->GetLargestPossibleRegion());
+  for (; !it.IsAtEnd(); ++it)
+    if (!std::isfinite(it.Get())) {
+      auto idx = it.GetIndex();
+      std::string s;
+      for (unsigned d = 0; d < D; ++d) s += (d ? "," : "") + std::to_string(idx[d]);
+      throw InvalidArgument(path + ": non-finite voxel value at index (" + s + ")");
+    }
+  return img;
+}
+
+template <unsigned D>
+void writeImage(const std::string& path, const FloatImage<D>* image, bool compress) {
+  registerImageIOFactories();
+  writeViaTemporary(path, [&](const std::string& tmp) {
+    auto writer = itk::ImageFileWriter<FloatImage<D>>::New();
+    writer->SetFileName(tmp);
+    writer->SetInput(image);
+    writer->SetUseCompression(compress);
+    try {
+      writer->Update();
+    } catch (const itk::ExceptionObject& e) {
+      throw IOError(path + ": cannot write image: " + e.GetDescription());
+    }
+  });
+}
+
+template FloatImage<2>::Pointer readImage<2>(const std::string&);
+template FloatImage<3>::Pointer readImage<3>(const std::string&);
+template void writeImage<2>(const std::string&, const FloatImage<2>*, bool);
+template void writeImage<3>(const std::string&, const FloatImage<3>*, bool);
+
+}  // namespace pssm

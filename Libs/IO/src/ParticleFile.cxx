@@ -1,0 +1,135 @@
+#include "pssm/IO/ParticleFile.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "pssm/Common/AtomicFile.h"
+#include "pssm/Common/Exceptions.h"
+#include "pssm/IO/Parameters.h"
+
+namespace pssm {
+
+static std::ifstream openInput(const std::string& path, bool binary = false) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw IOError(path + ": file does not exist");
+  std::ifstream in(path, binary ? std::ios::binary : std::ios::in);
+  if (!in) throw IOError(path + ": cannot read file");
+  return in;
+}
+
+PointMatrix readParticles(const std::string& path, int dim) {
+  std::ifstream in = openInput(path);
+  std::vector<double> values;
+  std::string line;
+  int lineNo = 0, rows = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    std::istringstream ls(line);
+    std::string tok;
+    std::vector<double> row;
+    while (ls >> tok) {
+      double v;
+      if (!parseDoubleStrict(tok, v)) {
+        double dummy;
+        bool nonFinite = tok == "nan" || tok == "NaN" || tok == "-nan" || tok == "inf" || tok == "-inf" ||
+                         tok == "Inf" || tok == "-Inf" || (std::from_chars(tok.data(), tok.data() + tok.size(), dummy).ec == std::errc());
+        throw ParseError(path, lineNo, "", nonFinite ? "non-finite coordinate '" + tok + "'"
+                                                     : "not a number: '" + tok + "'");
+      }
+      row.push_back(v);
+    }
+    if (row.empty()) continue;
+    if (dim == 0) {
+      if (row.size() != 2 && row.size() != 3)
+        throw ParseError(path, lineNo, "", "expected 2 or 3 coordinates per line, got " + std::to_string(row.size()));
+      dim = static_cast<int>(row.size());
+    }
+    if (static_cast<int>(row.size()) != dim)
+      throw ParseError(path, lineNo, "", "expected " + std::to_string(dim) + " coordinates, got " +
+                                             std::to_string(row.size()));
+    values.insert(values.end(), row.begin(), row.end());
+    ++rows;
+  }
+  if (rows == 0) throw ParseError(path, 0, "", "particle file holds no points");
+  PointMatrix P(rows, dim);
+  for (int i = 0; i < rows; ++i)
+    for (int d = 0; d < dim; ++d) P(i, d) = values[size_t(i) * dim + d];
+  return P;
+}
+
+void writeParticles(const std::string& path, const PointMatrix& points) {
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    for (Eigen::Index d = 0; d < points.cols(); ++d)
+      if (!std::isfinite(points(i, d)))
+        throw NumericalError(path + ": refusing to write non-finite coordinate of particle " + std::to_string(i));
+  writeFileAtomically(path, [&](std::ostream& o) {
+    for (Eigen::Index i = 0; i < points.rows(); ++i) {
+      for (Eigen::Index d = 0; d < points.cols(); ++d) o << (d ? " " : "") << formatDouble17(points(i, d));
+      o << "\n";
+    }
+  });
+}
+
+std::vector<PointMatrix> readParticleSet(const std::vector<std::string>& paths, int dim) {
+  std::vector<PointMatrix> out;
+  for (const auto& p : paths) {
+    out.push_back(readParticles(p, dim));
+    if (dim == 0) dim = static_cast<int>(out.back().cols());
+    if (out.back().rows() != out.front().rows())
+      throw ParseError(p, 0, "", "has " + std::to_string(out.back().rows()) + " particles but '" + paths.front() +
+                                     "' has " + std::to_string(out.front().rows()));
+  }
+  return out;
+}
+
+std::vector<Matrix4> readTransformFile(const std::string& path) {
+  std::ifstream in = openInput(path, true);
+  std::int32_t n = 0;
+  in.read(reinterpret_cast<char*>(&n), sizeof n);
+  if (!in || n < 0 || n > 10000000) throw ParseError(path, 0, "", "not a transform file (bad count)");
+  std::vector<Matrix4> out(n);
+  for (auto& T : out) {
+    double v[16];
+    in.read(reinterpret_cast<char*>(v), sizeof v);
+    if (!in) throw ParseError(path, 0, "", "transform file is truncated");
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) T(r, c) = v[r * 4 + c];
+  }
+  return out;
+}
+
+void writeTransformFile(const std::string& path, const std::vector<Matrix4>& transforms) {
+  writeFileAtomically(
+      path,
+      [&](std::ostream& o) {
+        std::int32_t n = static_cast<std::int32_t>(transforms.size());
+        o.write(reinterpret_cast<const char*>(&n), sizeof n);
+        for (const auto& T : transforms) {
+          double v[16];
+          for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) v[r * 4 + c] = T(r, c);
+          o.write(reinterpret_cast<const char*>(v), sizeof v);
+        }
+      },
+      true);
+}
+
+Matrix4 readTransformText(const std::string& path) {
+  PointMatrix m = readParticles(path, 4);
+  if (m.rows() != 4) throw ParseError(path, 0, "", "a transform file holds 4 rows of 4 numbers");
+  return Matrix4(m);
+}
+
+void writeTransformText(const std::string& path, const Matrix4& T) {
+  writeFileAtomically(path, [&](std::ostream& o) {
+    for (int r = 0; r < 4; ++r)
+      o << formatDouble17(T(r, 0)) << " " << formatDouble17(T(r, 1)) << " " << formatDouble17(T(r, 2)) << " "
+        << formatDouble17(T(r, 3)) << "\n";
+  });
+}
+
+}  // namespace pssm

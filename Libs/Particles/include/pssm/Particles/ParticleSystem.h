@@ -1,0 +1,152 @@
+#pragma once
+// Particles of an ensemble: numShapes() shapes, each with domainsPerShape() domains (e.g. the
+// cerebellum and two hemispheres); domain index dom = shape * domainsPerShape() + d, where
+// d = dom % domainsPerShape() is the domain type. All domains of one type hold the same number of
+// particles (particle i of type d corresponds across shapes).
+//
+// Coordinates: local = the domain's own coordinates (the DT's physical space);
+// world = T_shape * prefix_shape * local, with T the Procrustes transform and prefix a fixed
+// per-shape transform (e.g. from grooming). One Procrustes transform per shape, estimated from
+// all its domains together (the relative pose of anatomies within a shape is kept).
+//
+// Thread safety: methods touching one shape (positions, neighbours of its domains, its
+// transforms) may run concurrently for different shapes; split, Procrustes, setDomain and
+// shapeMatrix are whole-ensemble operations.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "pssm/Alignment/Procrustes.h"
+#include "pssm/Particles/Neighborhood.h"
+#include "pssm/Particles/SurfaceDomain.h"
+
+namespace pssm {
+
+struct SplitOptions {
+  /// Offset of a new particle from its parent, in units of the domain's spacing() (v6: 1 voxel).
+  double offsetFactor = 1.0;
+  std::uint64_t seed = 1;  ///< split directions depend only on (seed, domain type, new index)
+};
+
+struct SplitReport {
+  int added = 0;      ///< particles added per domain of the type
+  int fallbacks = 0;  ///< new particles (over all shapes) that needed a fallback placement
+};
+
+template <unsigned D>
+class ParticleSystem {
+public:
+  using Point = PointD<D>;
+  using Positions = PositionsD<D>;
+  using Transform = TransformD<D>;
+
+  /// numShapes >= 1, domainsPerShape >= 1 (InvalidArgument otherwise). Domains must be set with
+  /// setDomain before particles are placed.
+  ParticleSystem(int numShapes, int domainsPerShape);
+
+  int numShapes() const { return numShapes_; }
+  int domainsPerShape() const { return domainsPerShape_; }
+  int numDomains() const { return numShapes_ * domainsPerShape_; }
+  int domainIndex(int shape, int d) const { return shape * domainsPerShape_ + d; }
+  int shapeOf(int dom) const { return dom / domainsPerShape_; }
+  int typeOf(int dom) const { return dom % domainsPerShape_; }
+
+  void setDomain(int dom, std::shared_ptr<const SurfaceDomain<D>> domain);
+  const SurfaceDomain<D>& domain(int dom) const;
+  std::shared_ptr<const SurfaceDomain<D>> domainPointer(int dom) const;
+
+  // ---- particles ------------------------------------------------------------------------
+  /// Particles per domain of type d (the same on every shape).
+  int numParticles(int d) const { return counts_[std::size_t(d)]; }
+  /// Sum over domain types: the particles of one shape.
+  int particlesPerShape() const;
+
+  /// One particle per domain at domain(dom).firstParticle() (replaces any existing particles).
+  void initializeSingleParticle();
+  /// Set every domain's local positions: perDomain[dom] is n_d x D, the same n_d for every
+  /// domain of a type. Points are projected onto their domain unless the domain is fixed.
+  /// Throws InvalidArgument naming the domain for a count mismatch or an invalid point (outside
+  /// the domain, or violating a constraint after projection).
+  void setAllLocalPositions(const std::vector<Positions>& perDomain);
+
+  const Positions& localPositions(int dom) const { return local_[std::size_t(dom)]; }
+  Point localPosition(int dom, int i) const { return local_[std::size_t(dom)].row(i).transpose(); }
+  /// Move particle i of domain dom (also updates the neighbourhood). No projection here.
+  void setLocalPosition(int dom, int i, const Point& x);
+
+  Point worldPosition(int dom, int i) const;
+  Positions worldPositions(int dom) const;
+
+  // ---- fixed particles and domains --------------------------------------------------------
+  void setParticleFixed(int dom, int i, bool fixed);
+  bool isParticleFixed(int dom, int i) const;
+  void setDomainFixed(int dom, bool fixed);
+  bool isDomainFixed(int dom) const { return domainFixed_[std::size_t(dom)] != 0; }
+
+  // ---- transforms ------------------------------------------------------------------------
+  const Transform& procrustesTransform(int shape) const { return procrustes_[std::size_t(shape)]; }
+  void setProcrustesTransform(int shape, const Transform& T);
+  const Transform& prefixTransform(int shape) const { return prefix_[std::size_t(shape)]; }
+  void setPrefixTransform(int shape, const Transform& T);
+  /// T * prefix: local -> world.
+  Transform localToWorld(int shape) const;
+  /// A world-space gradient g of an energy, pulled back to local coordinates by the chain rule:
+  /// A^T g, A = linear part of localToWorld(shape).
+  Point worldGradientToLocal(int shape, const Point& g) const;
+
+  /// Generalized Procrustes over shapes on prefix * local (all domains of a shape concatenated);
+  /// sets every shape's Procrustes transform. Returns false and changes nothing when a shape has
+  /// fewer than options.minimumPoints particles.
+  bool alignProcrustes(const ProcrustesOptions& options);
+
+  // ---- neighbourhoods ----------------------------------------------------------------------
+  /// Particles of domain dom within `radius` of particle i (excluding i), sorted by index.
+  void neighbors(int dom, int i, double radius, std::vector<Neighbor>& out) const;
+  /// Same for an arbitrary point (exclude = -1 for none).
+  void neighborsOf(int dom, const Point& x, double radius, int exclude,
+                   std::vector<Neighbor>& out) const;
+  /// Cell size of every domain's hash grid (default: 3 * domain spacing); rehashes.
+  void setNeighborhoodCellSize(int dom, double cellSize);
+  const HashGrid<D>& grid(int dom) const { return grids_[std::size_t(dom)]; }
+
+  // ---- splitting ---------------------------------------------------------------------------
+  /// Split the first `count` particles (0 < count <= numParticles(d)) of every domain of type d:
+  /// parent j gets child n + j (n = count before). The child is placed at
+  /// parent + offset * t, with t the tangential part of splitDirection(seed, d, n + j) -- the
+  /// same direction for child n+j on every shape -- then projected. If that position is invalid
+  /// (constraints, bounds) the opposite direction and then halved offsets are tried (counted in
+  /// fallbacks). Fixed domains receive the unprojected offset position. Splitting a subset makes
+  /// every final count reachable (e.g. 100 = 64 + 36).
+  SplitReport split(int d, int count, const SplitOptions& options = {});
+  /// Unit direction for new particle `newIndex` of domain type d: a fresh std::mt19937_64 seeded
+  /// from (seed, d, newIndex), D Box-Muller normals, normalized. Deterministic everywhere.
+  static Point splitDirection(std::uint64_t seed, int d, int newIndex);
+
+  // ---- shape space -------------------------------------------------------------------------
+  /// Rows of one shape vector: for d = 0..dps-1, particle i, coordinate k at
+  /// shapeRowOffset(d) + D*i + k. Total rows D * particlesPerShape().
+  int shapeRowOffset(int d) const;
+  /// World coordinates, (D * particlesPerShape()) x numShapes(), one column per shape.
+  Matrix shapeMatrix() const;
+  /// Same with local (or prefix*local when `withPrefix`) coordinates.
+  Matrix localShapeMatrix(bool withPrefix = false) const;
+
+private:
+  void rebuildGrid(int dom);
+  void checkDomain(int dom) const;
+
+  int numShapes_;
+  int domainsPerShape_;
+  std::vector<std::shared_ptr<const SurfaceDomain<D>>> domains_;
+  std::vector<int> counts_;                        // per domain type
+  std::vector<Positions> local_;                   // per domain
+  std::vector<HashGrid<D>> grids_;                 // per domain
+  std::vector<std::vector<unsigned char>> fixed_;  // per domain, per particle
+  std::vector<unsigned char> domainFixed_;         // per domain
+  std::vector<Transform> procrustes_, prefix_;     // per shape
+};
+
+extern template class ParticleSystem<2>;
+extern template class ParticleSystem<3>;
+
+}  // namespace pssm

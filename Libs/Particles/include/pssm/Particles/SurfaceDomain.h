@@ -1,0 +1,88 @@
+#pragma once
+// The surface particles of one shape (one anatomy) live on. Abstract so that mesh and contour
+// domains can be added beside ImplicitSurfaceDomain without changing the particle system or the
+// optimizer. All methods are const and thread-safe: a domain is read-only after construction.
+//
+// Positions are in the domain's own (local, image physical) coordinates.
+#include <memory>
+
+#include "pssm/Particles/Constraints.h"
+#include "pssm/Particles/Geometry.h"
+
+namespace pssm {
+
+enum class StepStatus {
+  Accepted,   ///< the full step was taken (then projected)
+  Shortened,  ///< a shorter step was taken: a constraint, the image bounds or the band cut it
+  Rejected    ///< no step possible (projection failed or ended invalid): position unchanged
+};
+
+template <unsigned D>
+struct StepResult {
+  PointD<D> position;   ///< new position (on the surface, inside, constraints satisfied)
+  StepStatus status = StepStatus::Accepted;
+  double fraction = 1;  ///< fraction of the requested step actually used before projection
+};
+
+template <unsigned D>
+class SurfaceDomain {
+public:
+  using Point = PointD<D>;
+  using Mat = MatrixD<D>;
+  using Curvatures = Eigen::Matrix<double, int(D) - 1, 1>;
+
+  virtual ~SurfaceDomain() = default;
+
+  /// Closest surface point reached from x (Newton for implicit surfaces). Returns false (and
+  /// leaves `out` unspecified) when it does not converge or leaves the domain.
+  virtual bool tryProject(const Point& x, Point& out) const = 0;
+  /// As tryProject; throws NumericalError naming the point on failure.
+  Point project(const Point& x) const;
+
+  /// Unit outward normal at (or near) x.
+  virtual Point normal(const Point& x) const = 0;
+  /// v minus its component along normal(x).
+  Point projectToTangent(const Point& x, const Point& v) const {
+    const Point n = normal(x);
+    return v - n.dot(v) * n;
+  }
+  /// Derivative of the unit normal field, dn/dx (D x D): (I - n n^T) H / |grad phi|. Used for the
+  /// Jacobian of surface-normal correspondence features.
+  virtual Mat normalJacobian(const Point& x) const = 0;
+  /// Principal curvatures (D-1 values, descending); a sphere of radius r gives 1/r (convex > 0).
+  virtual Curvatures principalCurvatures(const Point& x) const = 0;
+  /// sqrt(sum k_i^2): the reference system's curvature magnitude for adaptivity (notes §4.7).
+  double curvatureMagnitude(const Point& x) const { return principalCurvatures(x).norm(); }
+
+  /// Distance between two surface points; Euclidean here, geodesic for domains that know it.
+  virtual double distance(const Point& a, const Point& b) const { return (a - b).norm(); }
+
+  /// Inside the sampled region (image bounds and narrow band for implicit domains).
+  virtual bool isInside(const Point& x) const = 0;
+  /// Largest t in [0, 1] with x + t*step inside (isInside); 0 when no such t > 0 is found.
+  virtual double clampStep(const Point& x, const Point& step) const = 0;
+  /// A deterministic valid surface point (inside, constraints satisfied) to start splitting
+  /// from. Throws NumericalError when the surface has none.
+  virtual Point firstParticle() const = 0;
+  /// Axis-aligned bounding box of the sampled region (physical).
+  virtual Point lowerBound() const = 0;
+  virtual Point upperBound() const = 0;
+  /// Characteristic length: the smallest voxel spacing (image) or mean edge length (mesh).
+  virtual double spacing() const = 0;
+
+  const ConstraintSet<D>& constraints() const { return constraints_; }
+  void setConstraints(ConstraintSet<D> c) { constraints_ = std::move(c); }
+  /// isInside(x) and no constraint violated.
+  bool isValid(const Point& x) const { return isInside(x) && !constraints_.isViolated(x); }
+
+  /// Move a surface particle by `step` (new = x + step, then projected): the step is first cut by
+  /// the constraint limiter (never crossing a boundary), then by clampStep (never leaving the
+  /// image or band); the projected result must be valid, otherwise the particle stays at x with
+  /// status Rejected. Never throws for numerical reasons.
+  StepResult<D> move(const Point& x, const Point& step) const;
+
+private:
+  ConstraintSet<D> constraints_;
+};
+
+}  // namespace pssm

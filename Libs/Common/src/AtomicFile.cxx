@@ -5,6 +5,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <locale>
 
 #include "pssm/Common/Exceptions.h"
 
@@ -52,6 +53,7 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
   try {
     std::ofstream out(tmp, binary ? std::ios::binary : std::ios::out);
     if (!out) throw IOError("cannot open '" + path + "' for writing");
+    out.imbue(std::locale::classic());  // numbers never depend on the user's locale
     writer(out);
     out.flush();
     if (!out) throw IOError("write failed for '" + path + "'");

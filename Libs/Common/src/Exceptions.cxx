@@ -3,6 +3,7 @@
 namespace pssm {
 
 std::string ParseIssue::format() const {
+  if (file.empty()) return message;  // e.g. a command-line override: there is no file to name
   std::string s = file;
   if (line > 0) s += ":" + std::to_string(line);
   s += ": " + message;

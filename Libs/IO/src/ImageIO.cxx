@@ -88,19 +88,56 @@ typename FloatImage<D>::Pointer readImage(const std::string& path) {
 }
 
 template <unsigned D>
+static void writeWithItk(const std::string& file, const std::string& path, const FloatImage<D>* image, bool compress) {
+  auto writer = itk::ImageFileWriter<FloatImage<D>>::New();
+  writer->SetFileName(file);
+  writer->SetInput(image);
+  writer->SetUseCompression(compress);
+  try {
+    writer->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw IOError(path + ": cannot write image: " + e.GetDescription());
+  }
+}
+
+static bool hasDetachedData(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (auto& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e == ".nhdr" || e == ".mhd";
+}
+
+// Header + data file formats (.nhdr/.raw.gz, .mhd/.zraw): the header names its data file, so
+// both are written under their final names in a temporary folder beside the target and then
+// moved into place, data first and header last.
+template <unsigned D>
+static void writeDetached(const std::string& path, const FloatImage<D>* image, bool compress) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = fs::path(temporarySibling(path) + ".d");
+  std::error_code ec;
+  if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ec);
+  if (!fs::create_directory(dir, ec)) throw IOError(path + ": cannot create temporary folder " + dir.string());
+  try {
+    writeWithItk<D>((dir / target.filename()).string(), path, image, compress);
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.path().filename() != target.filename())
+        fs::rename(entry.path(), target.parent_path() / entry.path().filename());
+    fs::rename(dir / target.filename(), target);
+  } catch (const fs::filesystem_error& e) {
+    fs::remove_all(dir, ec);
+    throw IOError(path + ": cannot move image into place: " + e.what());
+  } catch (...) {
+    fs::remove_all(dir, ec);
+    throw;
+  }
+  fs::remove_all(dir, ec);
+}
+
+template <unsigned D>
 void writeImage(const std::string& path, const FloatImage<D>* image, bool compress) {
   registerImageIOFactories();
-  writeViaTemporary(path, [&](const std::string& tmp) {
-    auto writer = itk::ImageFileWriter<FloatImage<D>>::New();
-    writer->SetFileName(tmp);
-    writer->SetInput(image);
-    writer->SetUseCompression(compress);
-    try {
-      writer->Update();
-    } catch (const itk::ExceptionObject& e) {
-      throw IOError(path + ": cannot write image: " + e.GetDescription());
-    }
-  });
+  if (hasDetachedData(path)) return writeDetached<D>(path, image, compress);
+  writeViaTemporary(path, [&](const std::string& tmp) { writeWithItk<D>(tmp, path, image, compress); });
 }
 
 template FloatImage<2>::Pointer readImage<2>(const std::string&);

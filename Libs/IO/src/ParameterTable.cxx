@@ -87,9 +87,10 @@ std::string ParameterTable::nearestKey(const std::string& key) const {
       best = s.key;
     }
   }
-  // close enough: at most a third of the length wrong (and at least 3 edits allowed)
-  size_t limit = std::max<size_t>(3, key.size() / 3);
-  return bestD <= limit ? best : "";
+  // close enough: at most a third of the length wrong (at least 2 edits allowed), and never
+  // a rewrite of the whole word
+  size_t limit = std::max<size_t>(2, key.size() / 3);
+  return bestD <= limit && bestD < key.size() ? best : "";
 }
 
 static std::string rangeText(const ParamSpec& s) {

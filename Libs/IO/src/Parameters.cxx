@@ -19,20 +19,29 @@ namespace pssm {
 
 // ---- strict number parsing -----------------------------------------------------------------
 
+// from_chars is locale-independent and accepts no leading whitespace or trailing garbage.
+// One optional leading '+' is allowed (from_chars itself only takes '-').
+static bool skipPlus(const char*& b, const char* e) {
+  if (b == e) return false;
+  if (*b == '+') {
+    ++b;
+    if (b == e || *b == '-' || *b == '+') return false;
+  }
+  return true;
+}
+
 bool parseIntStrict(const std::string& s, long long& out) {
-  if (s.empty()) return false;
   const char* b = s.data();
   const char* e = b + s.size();
-  if (*b == '+') ++b;
+  if (!skipPlus(b, e)) return false;
   auto r = std::from_chars(b, e, out);
   return r.ec == std::errc() && r.ptr == e;
 }
 
 bool parseDoubleStrict(const std::string& s, double& out) {
-  if (s.empty()) return false;
   const char* b = s.data();
   const char* e = b + s.size();
-  if (*b == '+') ++b;
+  if (!skipPlus(b, e)) return false;
   auto r = std::from_chars(b, e, out, std::chars_format::general);
   return r.ec == std::errc() && r.ptr == e && std::isfinite(out);
 }
@@ -178,11 +187,13 @@ bool Parameters::getBool(const std::string& key) const {
 
 std::string Parameters::getString(const std::string& key) const { return trim(text(key)); }
 
+// Relative paths resolve against the parameter file's directory and come back absolute, so
+// resolved parameters (--dump-params) mean the same wherever they are read from.
 static std::string resolvePath(const std::string& base, const std::string& p) {
   if (p.empty()) return p;
   fs::path path(p);
-  if (path.is_absolute() || base.empty()) return path.lexically_normal().string();
-  return (fs::path(base) / path).lexically_normal().string();
+  if (!path.is_absolute()) path = fs::absolute(base.empty() ? path : fs::path(base) / path);
+  return path.lexically_normal().string();
 }
 
 std::string Parameters::getPath(const std::string& key) const { return resolvePath(baseDir_, getString(key)); }
@@ -276,7 +287,9 @@ std::string Parameters::toXml() const {
 
 void Parameters::validate(std::vector<ParseIssue>& issues, const ParseOptions& options, bool crossChecks) const {
   for (const auto& s : table_->specs()) {
-    if (s.required && !given(s.key)) issues.push_back({file_, 0, s.key, "missing required tag <" + s.key + ">"});
+    // A missing tag has no line of its own: point at the end of the file, where it would go.
+    if (s.required && !given(s.key))
+      issues.push_back({file_, lastLine_, s.key, "missing required tag <" + s.key + ">"});
     if (options.checkInputFiles && s.mustExist && has(s.key)) {
       std::vector<std::string> files;
       if (s.type == ParamType::PathList) files = getPathList(s.key);
@@ -296,31 +309,66 @@ void Parameters::validate(std::vector<ParseIssue>& issues, const ParseOptions& o
 
 // ---- XML reading -----------------------------------------------------------------------------
 
+static std::string describeXmlError(tinyxml2::XMLError err) {
+  switch (err) {
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "the file holds no XML elements";
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "closing tag does not match the open tag";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "cannot parse element (unclosed or misspelled tag?)";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "cannot parse attribute";
+    case tinyxml2::XML_ERROR_PARSING_TEXT: return "cannot parse text (a stray '<' or '&'?)";
+    case tinyxml2::XML_ERROR_PARSING_COMMENT: return "unterminated comment";
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION: return "malformed <?xml ... ?> declaration";
+    case tinyxml2::XML_ERROR_PARSING_CDATA: return "malformed CDATA section";
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "malformed <! ... > construct";
+    default: return tinyxml2::XMLDocument::ErrorIDToName(err);
+  }
+}
+
+static bool isBlank(const char* t) { return !t || std::string(t).find_first_not_of(" \t\r\n") == std::string::npos; }
+
+// Text content of a parameter element: every text node, comments skipped (so a comment inside a
+// list does not cut the list short). Nested elements are reported.
+static bool elementText(const tinyxml2::XMLElement* e, std::string& out) {
+  for (auto* n = e->FirstChild(); n; n = n->NextSibling()) {
+    if (n->ToElement()) return false;
+    if (auto* t = n->ToText()) out += std::string(" ") + t->Value() + " ";
+  }
+  return true;
+}
+
 Parameters parseParameterText(const std::string& text, const std::string& fileName, const ParameterTable& table,
                               const ParseOptions& options) {
   std::string base = fs::path(fileName).parent_path().string();
   Parameters params(table, base);
   params.file_ = fileName;
+  params.lastLine_ = static_cast<int>(std::count(text.begin(), text.end(), '\n')) +
+                     (!text.empty() && text.back() != '\n' ? 1 : 0);
   std::vector<ParseIssue> issues;
 
   tinyxml2::XMLDocument doc;
   // The reference layout has several top-level elements; tinyxml2 accepts that as-is.
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw ParseError(fileName, doc.ErrorLineNum(), "", "malformed XML: " + std::string(doc.ErrorName()));
-  }
+  tinyxml2::XMLError err = doc.Parse(text.c_str(), text.size());
+  if (err != tinyxml2::XML_SUCCESS)
+    throw ParseError(fileName, doc.ErrorLineNum(), "", "malformed XML: " + describeXmlError(err));
 
-  // Collect the elements holding tags: top level, or the children of a single root element.
-  std::vector<const tinyxml2::XMLElement*> elems;
-  for (auto* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) elems.push_back(e);
-  if (elems.size() == 1 && !table.find(elems[0]->Name()) && elems[0]->FirstChildElement()) {
-    const auto* root = elems[0];
-    elems.clear();
-    for (auto* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) elems.push_back(e);
-  }
+  // The elements holding tags: top level, or the children of a single root element.
+  const tinyxml2::XMLNode* holder = &doc;
+  int elementCount = 0;
+  for (auto* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) ++elementCount;
+  const auto* first = doc.FirstChildElement();
+  if (elementCount == 1 && !table.find(first->Name()) && first->FirstChildElement()) holder = first;
 
-  std::set<std::string> seen;
+  std::map<std::string, int> seen;  // key -> line first given
   std::vector<std::string> ignoredGiven;
-  for (const auto* e : elems) {
+  for (auto* n = holder->FirstChild(); n; n = n->NextSibling()) {
+    if (auto* t = n->ToText()) {
+      if (!isBlank(t->Value()))
+        issues.push_back({fileName, t->GetLineNum(), "",
+                          "text outside any tag: '" + trim(t->Value()).substr(0, 40) + "'"});
+      continue;
+    }
+    const tinyxml2::XMLElement* e = n->ToElement();
+    if (!e) continue;  // comments, declaration
     const std::string key = e->Name();
     const int line = e->GetLineNum();
     const ParamSpec* spec = table.find(key);
@@ -330,29 +378,39 @@ Parameters parseParameterText(const std::string& text, const std::string& fileNa
                         "unknown tag <" + key + ">" + (near.empty() ? "" : " (did you mean <" + near + ">?)")});
       continue;
     }
-    if (seen.count(key)) {
-      issues.push_back({fileName, line, key, "duplicated tag <" + key + "> (first given on line " +
-                                                 std::to_string(params.line(key)) + ")"});
+    auto [it, fresh] = seen.emplace(key, line);
+    if (!fresh) {
+      issues.push_back({fileName, line, key,
+                        "duplicated tag <" + key + "> (first given on line " + std::to_string(it->second) + ")"});
       continue;
     }
-    seen.insert(key);
-    if (e->FirstChildElement()) {
+    if (e->FirstAttribute()) {
+      issues.push_back({fileName, line, key,
+                        "tag <" + key + "> has attribute '" + e->FirstAttribute()->Name() +
+                            "'; parameter tags take no attributes"});
+      continue;
+    }
+    std::string value;
+    if (!elementText(e, value)) {
       issues.push_back({fileName, line, key, "tag <" + key + "> must hold text, not nested elements"});
       continue;
     }
-    std::string value = e->GetText() ? e->GetText() : "";
     std::string m = checkValue(*spec, value);
-    params.values_[key] = Parameters::Value{trim(value), line, true};
     if (!m.empty()) {
       issues.push_back({fileName, line, key, m});
-      params.values_.erase(key);
       continue;
     }
+    params.values_[key] = Parameters::Value{trim(value), line, true};
     if (!spec->actedOn) ignoredGiven.push_back(key);
   }
 
+  // Cross checks (list lengths...) only make sense once every tag parsed cleanly.
   params.validate(issues, options, /*crossChecks=*/issues.empty());
-  if (!issues.empty()) throw ParseError(issues);
+  if (!issues.empty()) {
+    std::stable_sort(issues.begin(), issues.end(),
+                     [](const ParseIssue& a, const ParseIssue& b) { return a.line < b.line; });
+    throw ParseError(issues);
+  }
   for (const auto& k : ignoredGiven)
     log::warning(fileName + ":" + std::to_string(params.line(k)) + ": tag <" + k +
                  "> is accepted for compatibility but ParticleSSM does not act on it yet");

@@ -21,6 +21,17 @@ static std::ifstream openInput(const std::string& path, bool binary = false) {
   return in;
 }
 
+// Why a token is not a usable coordinate: non-finite ("nan", "inf", 1e999) or not a number.
+static std::string badNumberMessage(const std::string& tok) {
+  const char* b = tok.data() + (tok.size() > 1 && (tok[0] == '+' || tok[0] == '-') ? 1 : 0);
+  const char* e = tok.data() + tok.size();
+  double v = 0;
+  auto r = std::from_chars(b, e, v);
+  if (r.ptr == e && (r.ec == std::errc::result_out_of_range || (r.ec == std::errc() && !std::isfinite(v))))
+    return "non-finite coordinate '" + tok + "'";
+  return "not a number: '" + tok + "'";
+}
+
 PointMatrix readParticles(const std::string& path, int dim) {
   std::ifstream in = openInput(path);
   std::vector<double> values;
@@ -33,13 +44,7 @@ PointMatrix readParticles(const std::string& path, int dim) {
     std::vector<double> row;
     while (ls >> tok) {
       double v;
-      if (!parseDoubleStrict(tok, v)) {
-        double dummy;
-        bool nonFinite = tok == "nan" || tok == "NaN" || tok == "-nan" || tok == "inf" || tok == "-inf" ||
-                         tok == "Inf" || tok == "-Inf" || (std::from_chars(tok.data(), tok.data() + tok.size(), dummy).ec == std::errc());
-        throw ParseError(path, lineNo, "", nonFinite ? "non-finite coordinate '" + tok + "'"
-                                                     : "not a number: '" + tok + "'");
-      }
+      if (!parseDoubleStrict(tok, v)) throw ParseError(path, lineNo, "", badNumberMessage(tok));
       row.push_back(v);
     }
     if (row.empty()) continue;
@@ -99,6 +104,8 @@ std::vector<Matrix4> readTransformFile(const std::string& path) {
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) T(r, c) = v[r * 4 + c];
   }
+  if (in.peek() != std::char_traits<char>::eof())
+    throw ParseError(path, 0, "", "transform file has data after its " + std::to_string(n) + " transforms");
   return out;
 }
 

@@ -26,7 +26,7 @@ struct ParseIssue {
   int line = 0;      ///< 1-based; 0 when the problem concerns the whole file
   std::string key;   ///< offending tag or field, may be empty
   std::string message;
-  /// "file:line: message" (line omitted when 0)
+  /// "file:line: message" (line omitted when 0, file omitted when empty)
   std::string format() const;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // One logger for the whole library. Messages go to an injectable sink (stderr by default);
 // the library never writes to stdout.
+#include <atomic>
 #include <functional>
 #include <mutex>
 #include <sstream>
@@ -19,16 +20,16 @@ public:
 
   /// Messages above this level are dropped. Verbosity 0 = errors only ... 3 = debug.
   void setLevel(LogLevel level);
-  LogLevel level() const { return level_; }
+  LogLevel level() const { return level_.load(); }
   void setVerbosity(int verbosity);
   /// Replace the sink (nullptr restores the stderr sink). Thread-safe.
   void setSink(Sink sink);
-  bool enabled(LogLevel l) const { return static_cast<int>(l) <= static_cast<int>(level_); }
+  bool enabled(LogLevel l) const { return static_cast<int>(l) <= static_cast<int>(level_.load()); }
   void log(LogLevel level, const std::string& message);
 
 private:
   Logger();
-  LogLevel level_ = LogLevel::Warning;
+  std::atomic<LogLevel> level_{LogLevel::Warning};
   Sink sink_;
   std::mutex mutex_;
 };

@@ -6,7 +6,7 @@
 //   * top-level tags with no root element, optional <?xml ... ?> header, comments anywhere;
 //   * the same tags under one root element of any name.
 // Lists are whitespace-separated. Numbers are parsed strictly and locale-independently.
-// Relative paths are resolved against the directory of the parameter file.
+// Relative paths are resolved against the directory of the parameter file and returned absolute.
 #include <map>
 #include <string>
 #include <vector>
@@ -36,7 +36,7 @@ public:
   double getDouble(const std::string& key) const;
   bool getBool(const std::string& key) const;
   std::string getString(const std::string& key) const;
-  std::string getPath(const std::string& key) const;  ///< resolved against baseDir()
+  std::string getPath(const std::string& key) const;  ///< resolved against baseDir(), absolute
   std::vector<int> getIntList(const std::string& key) const;
   std::vector<double> getDoubleList(const std::string& key) const;
   std::vector<bool> getBoolList(const std::string& key) const;
@@ -70,6 +70,7 @@ private:
 
   const ParameterTable* table_;
   std::string file_, baseDir_;
+  int lastLine_ = 0;  ///< last line of the parsed file (where a missing tag is reported)
   std::map<std::string, Value> values_;
 };
 

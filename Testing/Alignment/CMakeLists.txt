@@ -1,0 +1,4 @@
+pssm_add_gtest(NAME AlignmentTests
+  SOURCES ProcrustesTest.cxx
+  LIBS ParticleSSM::Alignment
+  LABEL unit)

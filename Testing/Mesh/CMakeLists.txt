@@ -1,0 +1,19 @@
+# Tests of Libs/Mesh. Generated surfaces with closed-form geodesics live in MeshShapes.
+add_library(pssmMeshTestShapes STATIC MeshShapes.cxx)
+target_include_directories(pssmMeshTestShapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pssmMeshTestShapes PUBLIC ParticleSSM::Common)
+pssm_target_warnings(pssmMeshTestShapes)
+
+pssm_add_gtest(NAME pssmMeshTests
+  SOURCES MeshTopologyTest.cxx MeshFIMTest.cxx
+  LIBS ParticleSSM::Mesh pssmMeshTestShapes
+  LABEL unit)
+
+# Exact geodesics through CGAL (test-only dependency; header-only, needs GMP/MPFR).
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_library(pssmMeshCgalExact STATIC CgalExact.cxx)
+  target_include_directories(pssmMeshCgalExact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(pssmMeshCgalExact PUBLIC ParticleSSM::Mesh PRIVATE CGAL::CGAL)
+  target_compile_options(pssmMeshCgalExact PRIVATE -w)
+endif()

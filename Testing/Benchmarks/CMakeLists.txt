@@ -1,0 +1,10 @@
+# Benchmarks print numbers; they are not tests. One subdirectory per component.
+if(NOT PSSM_BUILD_BENCHMARKS)
+  return()
+endif()
+file(GLOB _bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(d IN LISTS _bench_dirs)
+  if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
+    add_subdirectory(${d})
+  endif()
+endforeach()

@@ -106,7 +106,7 @@ static TriangleMesh readOff(const std::string& path) {
 static void writeOff(std::ostream& o, const TriangleMesh& m) {
   o << "OFF\n" << m.numVertices() << " " << m.numFaces() << " 0\n";
   for (int i = 0; i < m.numVertices(); ++i)
-    o << formatDouble17(m.V(i, 0)) << " " << formatDouble17(m.V(i, 1)) << " " << formatDouble17(m.V(i, 2)) << "\n";
+    o << formatDouble(m.V(i, 0)) << " " << formatDouble(m.V(i, 1)) << " " << formatDouble(m.V(i, 2)) << "\n";
   for (int i = 0; i < m.numFaces(); ++i) o << "3 " << m.F(i, 0) << " " << m.F(i, 1) << " " << m.F(i, 2) << "\n";
 }
 

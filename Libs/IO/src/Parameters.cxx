@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <set>
+#include <map>
 #include <sstream>
 #include <system_error>
 
@@ -47,8 +47,12 @@ bool parseDoubleStrict(const std::string& s, double& out) {
 }
 
 std::string formatDouble(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  // Shortest text that reads back bitwise; plain digits for everyday magnitudes (2000000, not
+  // 2e+06), exponent form for very small or large ones.
+  char buf[400];
+  const double a = std::fabs(v);
+  const bool plain = a == 0 || (a >= 1e-4 && a < 1e15);
+  auto r = std::to_chars(buf, buf + sizeof buf, v, plain ? std::chars_format::fixed : std::chars_format::general);
   return std::string(buf, r.ptr);
 }
 
@@ -85,7 +89,11 @@ static std::string checkValue(const ParamSpec& spec, const std::string& text) {
   auto tokens = splitWs(t);
   const bool list = isListType(spec.type);
   if (!list && spec.type != ParamType::String && spec.type != ParamType::Path) {
-    if (tokens.empty()) return "tag <" + spec.key + "> expects a " + std::string(paramTypeName(spec.type)) + ", got nothing";
+    if (tokens.empty()) {
+      const std::string name = paramTypeName(spec.type);
+      const bool vowel = std::string("aeiou").find(name[0]) != std::string::npos;
+      return "tag <" + spec.key + "> expects " + (vowel ? "an " : "a ") + name + ", got nothing";
+    }
     if (tokens.size() > 1)
       return "tag <" + spec.key + "> expects one " + std::string(paramTypeName(spec.type)) + ", got '" + t + "'";
   }
@@ -193,7 +201,9 @@ static std::string resolvePath(const std::string& base, const std::string& p) {
   if (p.empty()) return p;
   fs::path path(p);
   if (!path.is_absolute()) path = fs::absolute(base.empty() ? path : fs::path(base) / path);
-  return path.lexically_normal().string();
+  path = path.lexically_normal();
+  if (!path.has_filename() && path.has_relative_path()) path = path.parent_path();  // "dir/" -> "dir"
+  return path.string();
 }
 
 std::string Parameters::getPath(const std::string& key) const { return resolvePath(baseDir_, getString(key)); }
@@ -286,10 +296,13 @@ std::string Parameters::toXml() const {
 }
 
 void Parameters::validate(std::vector<ParseIssue>& issues, const ParseOptions& options, bool crossChecks) const {
+  bool allRequired = true;
   for (const auto& s : table_->specs()) {
     // A missing tag has no line of its own: point at the end of the file, where it would go.
-    if (s.required && !given(s.key))
+    if (s.required && !given(s.key) && !rejected_.count(s.key)) {
       issues.push_back({file_, lastLine_, s.key, "missing required tag <" + s.key + ">"});
+      allRequired = false;
+    }
     if (options.checkInputFiles && s.mustExist && has(s.key)) {
       std::vector<std::string> files;
       if (s.type == ParamType::PathList) files = getPathList(s.key);
@@ -303,8 +316,16 @@ void Parameters::validate(std::vector<ParseIssue>& issues, const ParseOptions& o
       }
     }
   }
-  if (crossChecks)
-    for (const auto& check : table_->checks()) check(*this, issues);
+  // Cross checks read values, so they run only when every required tag is there.
+  if (crossChecks && allRequired) {
+    for (const auto& check : table_->checks()) {
+      try {
+        check(*this, issues);
+      } catch (const Error& e) {
+        issues.push_back({file_, 0, "", e.what()});
+      }
+    }
+  }
 }
 
 // ---- XML reading -----------------------------------------------------------------------------
@@ -363,8 +384,7 @@ Parameters parseParameterText(const std::string& text, const std::string& fileNa
   for (auto* n = holder->FirstChild(); n; n = n->NextSibling()) {
     if (auto* t = n->ToText()) {
       if (!isBlank(t->Value()))
-        issues.push_back({fileName, t->GetLineNum(), "",
-                          "text outside any tag: '" + trim(t->Value()).substr(0, 40) + "'"});
+        issues.push_back({fileName, t->GetLineNum(), "", "text outside any tag: '" + trim(t->Value()).substr(0, 40) + "'"});
       continue;
     }
     const tinyxml2::XMLElement* e = n->ToElement();
@@ -398,6 +418,7 @@ Parameters parseParameterText(const std::string& text, const std::string& fileNa
     std::string m = checkValue(*spec, value);
     if (!m.empty()) {
       issues.push_back({fileName, line, key, m});
+      params.rejected_.insert(key);  // given, but unusable: not also "missing"
       continue;
     }
     params.values_[key] = Parameters::Value{trim(value), line, true};

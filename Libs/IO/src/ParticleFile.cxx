@@ -73,7 +73,7 @@ void writeParticles(const std::string& path, const PointMatrix& points) {
         throw NumericalError(path + ": refusing to write non-finite coordinate of particle " + std::to_string(i));
   writeFileAtomically(path, [&](std::ostream& o) {
     for (Eigen::Index i = 0; i < points.rows(); ++i) {
-      for (Eigen::Index d = 0; d < points.cols(); ++d) o << (d ? " " : "") << formatDouble17(points(i, d));
+      for (Eigen::Index d = 0; d < points.cols(); ++d) o << (d ? " " : "") << formatDouble(points(i, d));
       o << "\n";
     }
   });
@@ -134,8 +134,8 @@ Matrix4 readTransformText(const std::string& path) {
 void writeTransformText(const std::string& path, const Matrix4& T) {
   writeFileAtomically(path, [&](std::ostream& o) {
     for (int r = 0; r < 4; ++r)
-      o << formatDouble17(T(r, 0)) << " " << formatDouble17(T(r, 1)) << " " << formatDouble17(T(r, 2)) << " "
-        << formatDouble17(T(r, 3)) << "\n";
+      o << formatDouble(T(r, 0)) << " " << formatDouble(T(r, 1)) << " " << formatDouble(T(r, 2)) << " "
+        << formatDouble(T(r, 3)) << "\n";
   });
 }
 

@@ -8,6 +8,7 @@
 // Lists are whitespace-separated. Numbers are parsed strictly and locale-independently.
 // Relative paths are resolved against the directory of the parameter file and returned absolute.
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,7 @@ private:
   const ParameterTable* table_;
   std::string file_, baseDir_;
   int lastLine_ = 0;  ///< last line of the parsed file (where a missing tag is reported)
+  std::set<std::string> rejected_;  ///< tags given with an invalid value
   std::map<std::string, Value> values_;
 };
 
@@ -85,7 +87,7 @@ Parameters parseParameterText(const std::string& text, const std::string& fileNa
 /// Strict, locale-independent number parsing. Return false on any trailing garbage.
 bool parseIntStrict(const std::string& s, long long& out);
 bool parseDoubleStrict(const std::string& s, double& out);
-/// Shortest text that reads back to the same double.
+/// Shortest text that reads back to the same double (plain digits for 1e-4 <= |v| < 1e15).
 std::string formatDouble(double v);
 /// 17 significant digits (tables meant for other tools).
 std::string formatDouble17(double v);

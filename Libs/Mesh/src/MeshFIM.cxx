@@ -79,7 +79,7 @@ void MeshFIM::run(const GeodesicSources& sources, const FimOptions& options, Wor
     ws.state.assign(numVertices_, kIdle);
     ws.touched.clear();
   }
-  if (sources.vertices.empty() && sources.points.empty())
+  if (sources.vertices.empty() && sources.points.empty() && sources.vertexValues.empty())
     throw InvalidArgument("MeshFIM: no source vertices or points given");
   if (!(options.tolerance > 0) || !(options.stopDistance > 0))
     throw InvalidArgument("MeshFIM: the tolerance and the stop distance must be > 0");
@@ -125,6 +125,16 @@ void MeshFIM::run(const GeodesicSources& sources, const FimOptions& options, Wor
       const double d = std::sqrt(std::max(d2[k], 0.0));
       if (d < T[v]) setValue(v, d, sources.pointSources ? id : -1);
     }
+    ++id;
+  }
+
+  for (const auto& [v, d] : sources.vertexValues) {
+    if (v < 0 || v >= numVertices_ || !(d >= 0) || !std::isfinite(d)) {
+      reset(ws);
+      throw InvalidArgument("MeshFIM: initial value " + std::to_string(d) + " at vertex " + std::to_string(v) +
+                            " is invalid (vertex out of range or value not finite and >= 0)");
+    }
+    if (d < T[v]) setValue(v, d, sources.pointSources ? id : -1);
     ++id;
   }
 

@@ -45,6 +45,8 @@ struct FimOptions {
 struct GeodesicSources {
   std::vector<int> vertices;          ///< source vertices
   std::vector<SurfacePoint> points;   ///< source points anywhere on the surface
+  /// Known distances at vertices (vertex, value >= 0), e.g. a narrow band around a curve.
+  std::vector<std::pair<int, double>> vertexValues;
   /// true: each vertex and point is its own point source (the virtual-source update applies to
   /// values from one source); false: together they form one region, e.g. a curve (planar only).
   bool pointSources = true;

@@ -1,7 +1,8 @@
 #pragma once
 // The zero level set of a distance transform (negative inside, positive outside) as a particle
-// domain. The DT is interpolated with a cubic B-spline (coefficients from ITK's
-// BSplineDecompositionImageFilter, mirror boundary), so value, gradient and Hessian are exact
+// domain. The DT, extended by kPad voxels of linear extrapolation on every side, is interpolated
+// with a cubic B-spline (coefficients from ITK's BSplineDecompositionImageFilter), so value,
+// gradient and Hessian are exact
 // derivatives of one C2 function: Newton projection converges quadratically and
 // finite-difference checks of the derivatives hold to rounding. See
 // docs/algorithms/implicit-domain.md. No ITK in this header: images are read in the .cxx.
@@ -20,8 +21,10 @@ struct ImplicitDomainOptions {
   /// Newton projection stops when |phi| < projectionTolerance * spacing.
   double projectionTolerance = 1e-5;
   int maxNewtonIterations = 50;
-  /// Fixed direction (normalized internally) used by firstParticle(): the valid zero-crossing
-  /// voxel that lies farthest along it is chosen (ties: raster order). Zero: (1,1,1)/sqrt(D).
+  /// Fixed direction (normalized internally) used by firstParticle(): among the zero-crossing
+  /// voxels, the one farthest along it (measured from the image origin, so translated copies of
+  /// an image pick the same voxel; ties: raster order) whose projection is valid is chosen.
+  /// Empty: (1,...,1)/sqrt(D).
   std::vector<double> firstParticleDirection;
 };
 
@@ -62,16 +65,23 @@ public:
   double spacing() const override { return minSpacing_; }
 
   const ImplicitDomainOptions& options() const { return options_; }
-  /// The grid geometry (values are the B-spline coefficients, not the DT).
+  /// Voxels of linear extrapolation added on every side before the B-spline decomposition, so
+  /// that the decomposition's mirror boundary does not distort the field inside the image.
+  static constexpr int kPad = 4;
+  /// Geometry of the input image (values empty).
+  const ScalarGrid<D>& geometry() const { return geometry_; }
+  /// The padded B-spline coefficient grid (size + 2*kPad per axis).
   const ScalarGrid<D>& coefficients() const { return coeff_; }
   /// Number of zero-crossing voxels found at construction (candidates for firstParticle).
   std::size_t zeroCrossingCount() const { return crossings_.size(); }
 
 private:
   void initialize(const ScalarGrid<D>& dt, const std::string& subject);
+  bool isInsideImage(const Point& x) const;
 
   ImplicitDomainOptions options_;
-  ScalarGrid<D> coeff_;          // cubic B-spline coefficients, same geometry as the DT
+  ScalarGrid<D> geometry_;       // input image geometry, no values
+  ScalarGrid<D> coeff_;          // cubic B-spline coefficients of the padded DT
   MatrixD<D> indexFromPhysical_; // u = indexFromPhysical_ * (x - origin)
   Point lower_, upper_;
   double minSpacing_ = 1;

@@ -64,10 +64,11 @@ public:
   /// One particle per domain at domain(dom).firstParticle() (replaces any existing particles).
   void initializeSingleParticle();
   /// Set every domain's local positions: perDomain[dom] is n_d x D, the same n_d for every
-  /// domain of a type. Points are projected onto their domain unless the domain is fixed.
-  /// Throws InvalidArgument naming the domain for a count mismatch or an invalid point (outside
-  /// the domain, or violating a constraint after projection).
-  void setAllLocalPositions(const std::vector<Positions>& perDomain);
+  /// domain of a type. With `project`, points are projected onto their domain (a point already
+  /// within the projection tolerance is kept bit-for-bit) unless the domain is fixed, and must
+  /// then be valid. Throws InvalidArgument naming the domain and particle for a count mismatch,
+  /// a non-finite point, a failed projection or an invalid point. Fixed flags are cleared.
+  void setAllLocalPositions(const std::vector<Positions>& perDomain, bool project = true);
 
   const Positions& localPositions(int dom) const { return local_[std::size_t(dom)]; }
   Point localPosition(int dom, int i) const { return local_[std::size_t(dom)].row(i).transpose(); }
@@ -144,6 +145,7 @@ private:
   std::vector<std::vector<unsigned char>> fixed_;  // per domain, per particle
   std::vector<unsigned char> domainFixed_;         // per domain
   std::vector<Transform> procrustes_, prefix_;     // per shape
+  std::vector<Transform> localToWorld_;            // per shape: procrustes * prefix
 };
 
 extern template class ParticleSystem<2>;

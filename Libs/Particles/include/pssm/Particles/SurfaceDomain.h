@@ -85,4 +85,7 @@ private:
   ConstraintSet<D> constraints_;
 };
 
+extern template class SurfaceDomain<2>;
+extern template class SurfaceDomain<3>;
+
 }  // namespace pssm

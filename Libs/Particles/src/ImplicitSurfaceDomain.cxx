@@ -1,0 +1,437 @@
+#include "pssm/Particles/ImplicitSurfaceDomain.h"
+
+#include <itkBSplineDecompositionImageFilter.h>
+#include <itkImageRegionConstIterator.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "pssm/Common/Exceptions.h"
+#include "pssm/IO/ImageIO.h"
+
+namespace pssm {
+namespace {
+
+template <unsigned D>
+ScalarGrid<D> gridFromImage(const FloatImage<D>& img) {
+  ScalarGrid<D> g;
+  const auto region = img.GetLargestPossibleRegion();
+  for (unsigned a = 0; a < D; ++a) {
+    g.size[a] = int(region.GetSize()[a]);
+    g.spacing(a) = img.GetSpacing()[a];
+    g.origin(a) = img.GetOrigin()[a];
+    for (unsigned b = 0; b < D; ++b) g.direction(a, b) = img.GetDirection()(a, b);
+  }
+  g.values.resize(g.voxelCount());
+  itk::ImageRegionConstIterator<FloatImage<D>> it(&img, region);  // axis 0 fastest
+  for (std::size_t i = 0; !it.IsAtEnd(); ++it, ++i) g.values[i] = it.Get();
+  return g;
+}
+
+/// The grid extended by `pad` voxels on every side, values extrapolated linearly from the two
+/// outermost voxels along each axis in turn (corners get the separable extension).
+template <unsigned D>
+ScalarGrid<D> padLinearly(const ScalarGrid<D>& g, int pad) {
+  ScalarGrid<D> cur = g;
+  for (unsigned a = 0; a < D; ++a) {
+    ScalarGrid<D> next = cur;
+    next.size[a] += 2 * pad;
+    next.origin = cur.origin - cur.direction.col(a) * (pad * cur.spacing(a));
+    next.values.assign(next.voxelCount(), 0.0f);
+    std::size_t inner = 1;  // stride of axis a
+    for (unsigned b = 0; b < a; ++b) inner *= std::size_t(cur.size[b]);
+    const std::size_t n = std::size_t(cur.size[a]);
+    const std::size_t m = n + 2 * std::size_t(pad);
+    const std::size_t outer = cur.voxelCount() / (inner * n);
+    for (std::size_t o = 0; o < outer; ++o)
+      for (std::size_t i = 0; i < inner; ++i) {
+        const float* src = cur.values.data() + o * inner * n + i;
+        float* dst = next.values.data() + o * inner * m + i;
+        const double lo = src[0], lo1 = src[inner], hi = src[(n - 1) * inner],
+                     hi1 = src[(n - 2) * inner];
+        for (std::size_t k = 0; k < m; ++k) {
+          const long j = long(k) - pad;
+          double v;
+          if (j < 0) v = lo + double(j) * (lo1 - lo);
+          else if (j >= long(n)) v = hi + double(j - long(n) + 1) * (hi - hi1);
+          else v = src[std::size_t(j) * inner];
+          dst[k * inner] = float(v);
+        }
+      }
+    cur = std::move(next);
+  }
+  return cur;
+}
+
+/// Cubic B-spline coefficients of the grid values (ITK, mirror boundary), same geometry.
+template <unsigned D>
+ScalarGrid<D> bsplineCoefficients(const ScalarGrid<D>& dt) {
+  using Image = itk::Image<float, D>;
+  using Coeff = itk::Image<double, D>;
+  auto img = Image::New();
+  typename Image::SizeType size;
+  for (unsigned a = 0; a < D; ++a) size[a] = itk::SizeValueType(dt.size[a]);
+  img->SetRegions(typename Image::RegionType(size));
+  img->Allocate();
+  std::copy(dt.values.begin(), dt.values.end(), img->GetBufferPointer());  // axis 0 fastest
+  auto filter = itk::BSplineDecompositionImageFilter<Image, Coeff>::New();
+  filter->SetSplineOrder(3);
+  filter->SetInput(img);
+  filter->Update();
+  ScalarGrid<D> c = dt;
+  const double* out = filter->GetOutput()->GetBufferPointer();
+  for (std::size_t i = 0; i < c.values.size(); ++i) c.values[i] = float(out[i]);
+  return c;
+}
+
+/// Cubic B-spline weights (and first/second derivatives) of the 4 coefficients around t in [0,1).
+struct Weights {
+  double w[3][4];  // [derivative order][tap]
+  void set(double t) {
+    const double s = 1 - t, t2 = t * t, t3 = t2 * t;
+    w[0][0] = s * s * s / 6;
+    w[0][1] = (3 * t3 - 6 * t2 + 4) / 6;
+    w[0][2] = (-3 * t3 + 3 * t2 + 3 * t + 1) / 6;
+    w[0][3] = t3 / 6;
+    w[1][0] = -0.5 * s * s;
+    w[1][1] = 1.5 * t2 - 2 * t;
+    w[1][2] = -1.5 * t2 + t + 0.5;
+    w[1][3] = 0.5 * t2;
+    w[2][0] = s;
+    w[2][1] = 3 * t - 2;
+    w[2][2] = -3 * t + 1;
+    w[2][3] = t;
+  }
+};
+
+/// ITK's mirror boundary: index -k -> k, n-1+k -> n-1-k.
+inline int mirror(int k, int n) {
+  const int period = 2 * (n - 1);
+  k = k % period;
+  if (k < 0) k += period;
+  return k < n ? k : period - k;
+}
+
+}  // namespace
+
+template <unsigned D>
+ImplicitSurfaceDomain<D>::ImplicitSurfaceDomain(const std::string& dtPath,
+                                                ImplicitDomainOptions options)
+    : options_(std::move(options)) {
+  const auto img = readImage<D>(dtPath);
+  initialize(gridFromImage<D>(*img), dtPath);
+}
+
+template <unsigned D>
+ImplicitSurfaceDomain<D>::ImplicitSurfaceDomain(const ScalarGrid<D>& dt,
+                                                ImplicitDomainOptions options,
+                                                const std::string& subject)
+    : options_(std::move(options)) {
+  initialize(dt, subject);
+}
+
+template <unsigned D>
+ImplicitSurfaceDomain<D>::~ImplicitSurfaceDomain() = default;
+
+template <unsigned D>
+void ImplicitSurfaceDomain<D>::initialize(const ScalarGrid<D>& dt, const std::string& subject) {
+  dt.validate(subject);
+  if (!options_.firstParticleDirection.empty() && options_.firstParticleDirection.size() != D)
+    throw InvalidArgument(subject + ": firstParticleDirection needs " + std::to_string(D) +
+                          " components");
+  if (!(options_.projectionTolerance > 0) || options_.maxNewtonIterations < 1)
+    throw InvalidArgument(subject + ": projection tolerance and iterations must be positive");
+  minSpacing_ = dt.spacing.minCoeff();
+  band_ = options_.narrowBand > 0 ? options_.narrowBand * minSpacing_
+                                  : std::numeric_limits<double>::infinity();
+  indexFromPhysical_ = dt.spacing.cwiseInverse().asDiagonal() * dt.direction.inverse();
+
+  // Zero crossings: voxels whose value changes sign toward the next voxel on some axis.
+  std::array<std::size_t, D> stride{};
+  stride[0] = 1;
+  for (unsigned a = 1; a < D; ++a) stride[a] = stride[a - 1] * std::size_t(dt.size[a - 1]);
+  std::array<int, D> k{};
+  for (std::size_t i = 0; i < dt.values.size(); ++i) {
+    bool crossing = false;
+    for (unsigned a = 0; a < D && !crossing; ++a)
+      if (k[a] + 1 < dt.size[a]) {
+        const float v0 = dt.values[i], v1 = dt.values[i + stride[a]];
+        crossing = (v0 <= 0) != (v1 <= 0);
+      }
+    if (crossing) crossings_.push_back(i);
+    for (unsigned a = 0; a < D; ++a) {
+      if (++k[a] < dt.size[a]) break;
+      k[a] = 0;
+    }
+  }
+  if (crossings_.empty())
+    throw InvalidArgument(subject + ": the distance transform has no zero level set (no sign change)");
+
+  // Bounding box of the image corners.
+  lower_ = Point::Constant(std::numeric_limits<double>::infinity());
+  upper_ = -lower_;
+  for (unsigned corner = 0; corner < (1u << D); ++corner) {
+    std::array<int, D> c{};
+    for (unsigned a = 0; a < D; ++a) c[a] = (corner >> a) & 1u ? dt.size[a] - 1 : 0;
+    const Point p = dt.physicalPoint(c);
+    lower_ = lower_.cwiseMin(p);
+    upper_ = upper_.cwiseMax(p);
+  }
+  geometry_ = dt;
+  geometry_.values.clear();
+  geometry_.values.shrink_to_fit();
+  coeff_ = bsplineCoefficients<D>(padLinearly(dt, kPad));
+}
+
+template <unsigned D>
+void ImplicitSurfaceDomain<D>::evaluate(const Point& x, double* value, Point* gradient,
+                                        Mat* hessian) const {
+  const Point u = indexFromPhysical_ * (x - coeff_.origin);
+  Weights w[D];
+  int idx[D][4];
+  for (unsigned a = 0; a < D; ++a) {
+    const double f = std::floor(u(a));
+    w[a].set(u(a) - f);
+    const int base = int(f) - 1;
+    const int n = coeff_.size[a];
+    const bool interior = base >= 0 && base + 3 < n;
+    for (int j = 0; j < 4; ++j) idx[a][j] = interior ? base + j : mirror(base + j, n);
+  }
+  const float* c = coeff_.values.data();
+  double v = 0;
+  Point gu = Point::Zero();
+  Mat hu = Mat::Zero();
+  const bool wantG = gradient != nullptr || hessian != nullptr;
+  const bool wantH = hessian != nullptr;
+  if constexpr (D == 3) {
+    const std::size_t sy = std::size_t(coeff_.size[0]);
+    const std::size_t sz = sy * std::size_t(coeff_.size[1]);
+    for (int kz = 0; kz < 4; ++kz)
+      for (int ky = 0; ky < 4; ++ky) {
+        const float* row = c + std::size_t(idx[2][kz]) * sz + std::size_t(idx[1][ky]) * sy;
+        // 1D sums along x for derivative orders 0, 1, 2.
+        double r0 = 0, r1 = 0, r2 = 0;
+        for (int kx = 0; kx < 4; ++kx) {
+          const double cv = row[idx[0][kx]];
+          r0 += w[0].w[0][kx] * cv;
+          r1 += w[0].w[1][kx] * cv;
+          r2 += w[0].w[2][kx] * cv;
+        }
+        const double y0 = w[1].w[0][ky], y1 = w[1].w[1][ky], y2 = w[1].w[2][ky];
+        const double z0 = w[2].w[0][kz], z1 = w[2].w[1][kz], z2 = w[2].w[2][kz];
+        v += r0 * y0 * z0;
+        if (wantG) {
+          gu(0) += r1 * y0 * z0;
+          gu(1) += r0 * y1 * z0;
+          gu(2) += r0 * y0 * z1;
+        }
+        if (wantH) {
+          hu(0, 0) += r2 * y0 * z0;
+          hu(1, 1) += r0 * y2 * z0;
+          hu(2, 2) += r0 * y0 * z2;
+          hu(0, 1) += r1 * y1 * z0;
+          hu(0, 2) += r1 * y0 * z1;
+          hu(1, 2) += r0 * y1 * z1;
+        }
+      }
+  } else {
+    const std::size_t sy = std::size_t(coeff_.size[0]);
+    for (int ky = 0; ky < 4; ++ky) {
+      const float* row = c + std::size_t(idx[1][ky]) * sy;
+      double r0 = 0, r1 = 0, r2 = 0;
+      for (int kx = 0; kx < 4; ++kx) {
+        const double cv = row[idx[0][kx]];
+        r0 += w[0].w[0][kx] * cv;
+        r1 += w[0].w[1][kx] * cv;
+        r2 += w[0].w[2][kx] * cv;
+      }
+      const double y0 = w[1].w[0][ky], y1 = w[1].w[1][ky], y2 = w[1].w[2][ky];
+      v += r0 * y0;
+      if (wantG) {
+        gu(0) += r1 * y0;
+        gu(1) += r0 * y1;
+      }
+      if (wantH) {
+        hu(0, 0) += r2 * y0;
+        hu(1, 1) += r0 * y2;
+        hu(0, 1) += r1 * y1;
+      }
+    }
+  }
+  if (value) *value = v;
+  // Chain rule to physical coordinates: u = M (x - origin).
+  if (gradient) *gradient = indexFromPhysical_.transpose() * gu;
+  if (hessian) {
+    for (unsigned a = 0; a < D; ++a)
+      for (unsigned b = 0; b < a; ++b) hu(a, b) = hu(b, a);
+    *hessian = indexFromPhysical_.transpose() * hu * indexFromPhysical_;
+  }
+}
+
+template <unsigned D>
+double ImplicitSurfaceDomain<D>::value(const Point& x) const {
+  double v;
+  evaluate(x, &v, nullptr, nullptr);
+  return v;
+}
+
+template <unsigned D>
+typename ImplicitSurfaceDomain<D>::Point ImplicitSurfaceDomain<D>::gradient(const Point& x) const {
+  Point g;
+  evaluate(x, nullptr, &g, nullptr);
+  return g;
+}
+
+template <unsigned D>
+typename ImplicitSurfaceDomain<D>::Mat ImplicitSurfaceDomain<D>::hessian(const Point& x) const {
+  Mat h;
+  evaluate(x, nullptr, nullptr, &h);
+  return h;
+}
+
+template <unsigned D>
+bool ImplicitSurfaceDomain<D>::tryProject(const Point& x, Point& out) const {
+  const double tol = options_.projectionTolerance * minSpacing_;
+  Point p = x;
+  for (int it = 0; it <= options_.maxNewtonIterations; ++it) {
+    if (!p.allFinite() || !isInsideImage(p)) return false;
+    double f;
+    Point g;
+    evaluate(p, &f, &g, nullptr);
+    if (std::abs(f) < tol) {
+      out = p;
+      return true;
+    }
+    const double g2 = g.squaredNorm();
+    if (!(g2 > 1e-20)) return false;  // flat field: no direction to the surface
+    p -= (f / g2) * g;
+  }
+  return false;
+}
+
+template <unsigned D>
+bool ImplicitSurfaceDomain<D>::isInsideImage(const Point& x) const {
+  const Point u = indexFromPhysical_ * (x - geometry_.origin);
+  for (unsigned a = 0; a < D; ++a)
+    if (!(u(a) >= 0 && u(a) <= double(geometry_.size[a] - 1))) return false;
+  return true;
+}
+
+template <unsigned D>
+bool ImplicitSurfaceDomain<D>::isInside(const Point& x) const {
+  return isInsideImage(x) && std::abs(value(x)) < band_;
+}
+
+template <unsigned D>
+double ImplicitSurfaceDomain<D>::clampStep(const Point& x, const Point& step) const {
+  if (!isInside(x) || !step.allFinite()) return 0;
+  // Image bounds are linear in the step: exact limit in continuous-index space.
+  const Point u = indexFromPhysical_ * (x - geometry_.origin);
+  const Point du = indexFromPhysical_ * step;
+  double t = 1.0;
+  for (unsigned a = 0; a < D; ++a) {
+    const double hi = double(geometry_.size[a] - 1);
+    if (u(a) + du(a) > hi) t = std::min(t, 0.999 * (hi - u(a)) / du(a));
+    if (u(a) + du(a) < 0) t = std::min(t, 0.999 * u(a) / -du(a));
+  }
+  // The band is not linear: halve until the end point is inside.
+  for (int i = 0; i < 30; ++i, t *= 0.5)
+    if (isInside(x + t * step)) return t;
+  return 0;
+}
+
+template <unsigned D>
+typename ImplicitSurfaceDomain<D>::Point ImplicitSurfaceDomain<D>::normal(const Point& x) const {
+  const Point g = gradient(x);
+  const double len = g.norm();
+  return len > 0 ? Point(g / len) : Point(Point::UnitX());
+}
+
+template <unsigned D>
+typename ImplicitSurfaceDomain<D>::Mat ImplicitSurfaceDomain<D>::normalJacobian(const Point& x) const {
+  Point g;
+  Mat h;
+  evaluate(x, nullptr, &g, &h);
+  const double len = g.norm();
+  if (!(len > 0)) return Mat::Zero();
+  const Point n = g / len;
+  return (Mat::Identity() - n * n.transpose()) * h / len;
+}
+
+template <unsigned D>
+typename SurfaceDomain<D>::Curvatures ImplicitSurfaceDomain<D>::principalCurvatures(
+    const Point& x) const {
+  Point g;
+  Mat h;
+  evaluate(x, nullptr, &g, &h);
+  const double len = g.norm();
+  if (!(len > 0)) return Curvatures::Zero();
+  const Point n = g / len;
+  // Orthonormal tangent basis B (D x D-1); curvatures = eigenvalues of B^T H B / |grad phi|.
+  Eigen::Matrix<double, int(D), int(D) - 1> B;
+  if constexpr (D == 2) {
+    B.col(0) = Point(-n(1), n(0));
+  } else {
+    const Point helper = std::abs(n(0)) < 0.9 ? Point(Point::UnitX()) : Point(Point::UnitY());
+    const Point t1 = n.cross(helper).normalized();
+    B.col(0) = t1;
+    B.col(1) = n.cross(t1);
+  }
+  const Eigen::Matrix<double, int(D) - 1, int(D) - 1> G = B.transpose() * h * B / len;
+  Curvatures k;
+  if constexpr (D == 2) {
+    k(0) = G(0, 0);
+  } else {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(G, Eigen::EigenvaluesOnly);
+    k(0) = es.eigenvalues()(1);
+    k(1) = es.eigenvalues()(0);
+  }
+  return k;
+}
+
+template <unsigned D>
+typename ImplicitSurfaceDomain<D>::Point ImplicitSurfaceDomain<D>::firstParticle() const {
+  Point dir;
+  if (options_.firstParticleDirection.empty()) {
+    dir = Point::Ones().normalized();
+  } else {
+    for (unsigned a = 0; a < D; ++a) dir(a) = options_.firstParticleDirection[a];
+    if (!(dir.norm() > 0)) dir = Point::Ones();
+    dir.normalize();
+  }
+  // Candidates farthest along dir first; ties keep raster order (stable sort).
+  std::vector<double> score(crossings_.size());
+  std::array<int, D> k{};
+  for (std::size_t c = 0; c < crossings_.size(); ++c) {
+    std::size_t rest = crossings_[c];
+    for (unsigned a = 0; a < D; ++a) {
+      k[a] = int(rest % std::size_t(geometry_.size[a]));
+      rest /= std::size_t(geometry_.size[a]);
+    }
+    score[c] = dir.dot(geometry_.physicalPoint(k) - geometry_.origin);  // exact under translation
+  }
+  std::vector<std::size_t> order(crossings_.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return score[a] > score[b]; });
+  for (std::size_t c : order) {
+    std::size_t rest = crossings_[c];
+    for (unsigned a = 0; a < D; ++a) {
+      k[a] = int(rest % std::size_t(geometry_.size[a]));
+      rest /= std::size_t(geometry_.size[a]);
+    }
+    Point p;
+    if (tryProject(geometry_.physicalPoint(k), p) && this->isValid(p)) return p;
+  }
+  throw NumericalError("implicit surface domain: no zero-crossing point satisfies the constraints");
+}
+
+template class ImplicitSurfaceDomain<2>;
+template class ImplicitSurfaceDomain<3>;
+
+}  // namespace pssm

@@ -19,7 +19,10 @@ function(pssm_add_component)
   set(tgt pssm${A_NAME})
   add_library(${tgt} ${A_SOURCES})
   add_library(ParticleSSM::${A_NAME} ALIAS ${tgt})
-  set_target_properties(${tgt} PROPERTIES EXPORT_NAME ${A_NAME} OUTPUT_NAME pssm${A_NAME})
+  # INSTALL_RPATH per target: GNUInstallDirs' CMAKE_INSTALL_LIBDIR is known here (it is not yet
+  # where the top level sets CMAKE_INSTALL_RPATH), so installed libraries find each other.
+  set_target_properties(${tgt} PROPERTIES EXPORT_NAME ${A_NAME} OUTPUT_NAME pssm${A_NAME}
+                        INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   target_include_directories(${tgt} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
@@ -49,7 +52,8 @@ function(pssm_add_tool)
   add_executable(${A_NAME} ${A_SOURCES})
   target_link_libraries(${A_NAME} PRIVATE ${A_LIBS})
   pssm_target_warnings(${A_NAME})
-  set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
+                        INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS ${A_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 

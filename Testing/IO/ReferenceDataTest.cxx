@@ -23,7 +23,8 @@ const std::string kData = PSSM_SHARED_DATA_DIR;
 class ReferenceData : public ::testing::Test {
 protected:
   void SetUp() override {
-    if (!fs::is_directory(kData + "/shapeworks")) GTEST_SKIP() << "reference data not found at " << kData;
+    if (!fs::is_directory(kData + "/shapeworks"))
+      FAIL() << "reference data not found at " << kData << " (it lives beside the clone in ../shared/data)";
   }
 };
 

@@ -133,7 +133,8 @@ std::vector<std::string> baseNames(const std::vector<std::string>& paths) {
 class ReferenceXml : public ::testing::Test {
 protected:
   void SetUp() override {
-    if (!fs::is_directory(kData)) GTEST_SKIP() << "reference data not found at " << kData;
+    if (!fs::is_directory(kData))
+      FAIL() << "reference data not found at " << kData << " (it lives beside the clone in ../shared/data)";
   }
 };
 

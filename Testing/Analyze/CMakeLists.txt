@@ -1,0 +1,7 @@
+if(NOT TARGET pssmAnalyze)
+  return()
+endif()
+pssm_add_gtest(NAME AnalyzeTests
+  SOURCES EvaluationTest.cxx
+  LIBS ParticleSSM::Analyze
+  LABEL unit)

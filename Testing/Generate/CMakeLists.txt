@@ -1,0 +1,9 @@
+pssm_add_gtest(NAME pssmGenerateTests
+  SOURCES GenerateTest.cxx GeometryTest.cxx
+  LIBS ParticleSSM::Generate ParticleSSM::IO
+  LABEL unit)
+pssm_add_gtest(NAME pssmGenerateCliTests
+  SOURCES GenerateCliTest.cxx
+  LIBS ParticleSSM::IO
+  LABEL integration)
+add_dependencies(pssmGenerateCliTests pssm-generate)

@@ -1,0 +1,157 @@
+// pssm-generate end to end: exit codes and messages, nothing written on bad input, byte-identical
+// reruns, geometry in the written files, overwrite protection.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <unistd.h>
+
+#include "pssm/IO/ImageIO.h"
+#include "pssm/IO/MeshIO.h"
+#include "pssm/IO/ParticleFile.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kTool = std::string(PSSM_TOOL_DIR) + "/pssm-generate";
+const std::string kBad = std::string(PSSM_SOURCE_DIR) + "/Testing/Generate/data/bad";
+const std::string kExample = std::string(PSSM_SOURCE_DIR) + "/Examples/default/generate.xml";
+
+struct ToolRun {
+  int code;
+  std::string err, out;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class GenerateCli : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("pssm-generate-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  ToolRun run(const std::string& args) {
+    const std::string cmd = kTool + " " + args + " >" + (dir_ / "stdout.txt").string() + " 2>" + (dir_ / "stderr.txt").string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "stderr.txt"), slurp(dir_ / "stdout.txt")};
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(GenerateCli, ValidateAcceptsTheDefaultExampleAndWritesNothing) {
+  const ToolRun r = run(kExample + " --validate --output-dir " + (dir_ / "cohort").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("<family>ellipsoid</family>"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "cohort"));
+}
+
+TEST_F(GenerateCli, EveryBadFileExitsTwoNamingFileAndLineAndWritesNothing) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(kBad)) {
+    const std::string path = entry.path().string();
+    std::ifstream in(path);
+    std::string first;
+    std::getline(in, first);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(first, m, std::regex("expect (\\d+) ?(\\w*)"))) << path;
+    const ToolRun r = run(path + " --output-dir " + (dir_ / "out").string());
+    EXPECT_EQ(r.code, 2) << path << "\n" << r.err;
+    EXPECT_NE(r.err.find(path + ":" + m[1].str() + ":"), std::string::npos) << "expected " << path << ":" << m[1] << "\n" << r.err;
+    if (!m[2].str().empty()) {
+      EXPECT_NE(r.err.find(m[2].str()), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << path;
+    ++files;
+  }
+  EXPECT_GE(files, 13);  // family-specific checks; the generic classes are in Testing/BadParameters
+}
+
+TEST_F(GenerateCli, BadFlagsExitTwo) {
+  ToolRun r = run("--family cube --output-dir " + (dir_ / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("'cube' is not one of"), std::string::npos) << r.err;
+  r = run("--count -4 --output-dir " + (dir_ / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--count"), std::string::npos) << r.err;
+  r = run("--no-such-flag");
+  EXPECT_EQ(r.code, 2);
+  r = run("--count 3");  // no output directory
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no output directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(GenerateCli, SameSeedGivesByteIdenticalFilesWhateverTheThreads) {
+  for (const char* family : {"ellipsoid", "box_bump_2d", "coffee_bean"}) {
+    const std::string base = std::string("--family ") + family + " --count 3 -q --seed 5 --output-dir ";
+    ASSERT_EQ(run(base + (dir_ / family / "a").string() + " --threads 1").code, 0);
+    ASSERT_EQ(run(base + (dir_ / family / "b").string() + " --threads 2").code, 0);
+    ASSERT_EQ(run(std::string("--family ") + family + " --count 3 -q --seed 6 --output-dir " + (dir_ / family / "c").string()).code, 0);
+    int compared = 0;
+    for (const auto& e : fs::directory_iterator(dir_ / family / "a")) {
+      const std::string name = e.path().filename().string();
+      EXPECT_EQ(slurp(e.path()), slurp(dir_ / family / "b" / name)) << family << " " << name;
+      ++compared;
+    }
+    EXPECT_GE(compared, 8);
+    EXPECT_NE(slurp(dir_ / family / "a" / "cohort.csv"), slurp(dir_ / family / "c" / "cohort.csv"));
+    const std::string first = std::string(family) + "_000.nrrd";
+    EXPECT_NE(slurp(dir_ / family / "a" / first), slurp(dir_ / family / "c" / first)) << family;
+  }
+}
+
+TEST_F(GenerateCli, WrittenImagesKeepTheGridAndPointsReadBack) {
+  const fs::path params = dir_ / "p.xml";
+  std::ofstream(params) << "<family>torus</family>\n<count>3</count>\n<spacing>0.8 0.9 1.1</spacing>\n"
+                           "<size>150 134 40</size>\n<origin>-60 -60 -22</origin>\n<image_extension>.nii.gz</image_extension>\n"
+                           "<write_meshes>1</write_meshes>\n<ground_truth_points>64</ground_truth_points>\n";
+  const ToolRun r = run(params.string() + " -q --output-dir " + (dir_ / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const pssm::ImageInfo info = pssm::readImageInfo((dir_ / "out" / "torus_001.nii.gz").string());
+  EXPECT_EQ(info.dimension, 3u);
+  EXPECT_EQ(info.size[0], 150u);
+  EXPECT_EQ(info.size[2], 40u);
+  EXPECT_NEAR(info.spacing[1], 0.9, 1e-6);
+  EXPECT_NEAR(info.origin[0], -60, 1e-5);
+  EXPECT_NEAR(info.origin[2], -22, 1e-5);
+  EXPECT_EQ(pssm::readParticles((dir_ / "out" / "torus_001.particles").string()).rows(), 64);
+  EXPECT_GT(pssm::readMesh((dir_ / "out" / "torus_001.vtk").string()).numFaces(), 100);
+  const std::string csv = slurp(dir_ / "out" / "cohort.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "name,group,t,R,r,segmentation,mesh,particles");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+}
+
+TEST_F(GenerateCli, RefusesToOverwriteWithoutForce) {
+  const std::string args = "--family sphere -q --output-dir " + (dir_ / "out").string();
+  ASSERT_EQ(run(args).code, 0);
+  const std::string before = slurp(dir_ / "out" / "cohort.csv");
+  const ToolRun again = run(args + " --seed 9");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("exists; use --force to overwrite"), std::string::npos) << again.err;
+  EXPECT_EQ(run(args + " --force").code, 0);
+  EXPECT_EQ(slurp(dir_ / "out" / "cohort.csv"), before);
+}
+
+TEST_F(GenerateCli, SavedParametersReproduceTheCohort) {
+  ASSERT_EQ(run(kExample + " -q --output-dir " + (dir_ / "a").string()).code, 0);
+  ASSERT_EQ(run((dir_ / "a" / "generate-params.xml").string() + " -q --output-dir " + (dir_ / "b").string()).code, 0);
+  for (const auto& e : fs::directory_iterator(dir_ / "a"))
+    EXPECT_EQ(slurp(e.path()), slurp(dir_ / "b" / e.path().filename())) << e.path();
+}

@@ -1,0 +1,2 @@
+<!-- expect 2 count -->
+<count>-3</count>

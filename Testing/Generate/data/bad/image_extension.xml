@@ -1,0 +1,2 @@
+<!-- expect 2 image_extension -->
+<image_extension>.png</image_extension>

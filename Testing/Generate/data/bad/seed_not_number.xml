@@ -1,0 +1,3 @@
+<!-- expect 3 seed -->
+<family>torus</family>
+<seed>abc</seed>

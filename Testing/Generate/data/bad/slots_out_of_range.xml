@@ -1,0 +1,3 @@
+<!-- expect 3 slots -->
+<family>coffee_bean</family>
+<slots>3</slots>

@@ -5,7 +5,8 @@ set -euo pipefail
 PKGS=(build-essential cmake ninja-build ccache pkg-config
       libinsighttoolkit5-dev libvtk9-dev libeigen3-dev libtinyxml2-dev
       libgtest-dev googletest libbenchmark-dev libcli11-dev libomp-dev
-      libcgal-dev libgmp-dev libmpfr-dev zlib1g-dev)
+      libcgal-dev libgmp-dev libmpfr-dev zlib1g-dev
+      chromium)  # chromium: headless check of the HTML analysis report (Testing/AnalyzeReport)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,19 @@
+# Tests of reconstruction, plots, rendering and the HTML report (Libs/Analyze).
+if(NOT TARGET pssmAnalyze)
+  return()
+endif()
+pssm_add_gtest(NAME AnalyzeReportTests
+  SOURCES ReconstructionTest.cxx PlotTest.cxx RenderTest.cxx ReportTest.cxx ReportTestData.cxx
+  LIBS ParticleSSM::Analyze ParticleSSM::IO tinyxml2::tinyxml2
+  LABEL unit)
+
+# Writes the synthetic report for the browser check below.
+add_executable(pssm-report-fixture ReportFixtureMain.cxx ReportTestData.cxx)
+target_link_libraries(pssm-report-fixture PRIVATE ParticleSSM::Analyze)
+pssm_target_warnings(pssm-report-fixture)
+
+# The report loads in headless Chromium without errors and every resource it references exists.
+add_test(NAME AnalyzeReport.chromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ReportChromiumCheck.sh
+          $<TARGET_FILE:pssm-report-fixture> ${CMAKE_CURRENT_BINARY_DIR}/chromium-check)
+set_tests_properties(AnalyzeReport.chromium PROPERTIES LABELS integration TIMEOUT 180)

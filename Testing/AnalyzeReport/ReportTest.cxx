@@ -1,0 +1,103 @@
+// The HTML report: well-formed, every referenced file exists, plots and pictures are there,
+// degenerate inputs give a report with notes instead of failures.
+#include <gtest/gtest.h>
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "ReportTestData.h"
+#include "pssm/Analyze/Report.h"
+#include "pssm/Common/Exceptions.h"
+
+namespace fs = std::filesystem;
+using namespace pssm;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void collect(const tinyxml2::XMLElement* e, const char* name, const char* attr, std::vector<std::string>& out) {
+  for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::string(c->Name()) == name && c->Attribute(attr)) out.push_back(c->Attribute(attr));
+    collect(c, name, attr, out);
+  }
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::path(PSSM_BINARY_DIR) / "Testing" / "AnalyzeReport" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(Report, EveryReferencedFileExists) {
+  const fs::path dir = freshDir("report-full");
+  { std::ofstream(dir / "evaluation_standard.csv") << "modes\n"; }  // an output written before the report
+  const AnalysisResults r = reporttest::syntheticEllipsoidResults();
+  writeReport(r, dir.string(), ReportOptions());
+  const std::string html = slurp(dir / "report.html");
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(html.c_str()), tinyxml2::XML_SUCCESS) << doc.ErrorStr();
+  std::vector<std::string> imgs, links;
+  collect(doc.RootElement(), "img", "src", imgs);
+  collect(doc.RootElement(), "a", "href", links);
+  // 2 spectrum + 6 evaluation + 1 scatter plots; mean 3 + 3 modes x 4 + difference 3 + p-value 3 pictures.
+  EXPECT_EQ(imgs.size(), 9u + 3u + 12u + 6u);
+  for (const std::string& s : imgs) {
+    EXPECT_EQ(s.rfind("report_files/", 0), 0u) << s;  // relative, inside the image folder
+    EXPECT_TRUE(fs::is_regular_file(dir / s)) << s;
+    if (s.size() > 4 && s.substr(s.size() - 4) == ".svg") {
+      tinyxml2::XMLDocument svg;
+      EXPECT_EQ(svg.LoadFile((dir / s).string().c_str()), tinyxml2::XML_SUCCESS) << s;
+    }
+  }
+  for (const std::string& l : links) {
+    if (l[0] != '#') {
+      EXPECT_TRUE(fs::is_regular_file(dir / l)) << l;
+    }
+  }
+  EXPECT_NE(std::find(links.begin(), links.end(), "evaluation_standard.csv"), links.end());
+  EXPECT_NE(std::find(links.begin(), links.end(), "meshes/mean.vtk"), links.end());
+  for (const char* bad : {"http:", "https:", "<script", "nan", "inf<"}) EXPECT_EQ(html.find(bad), std::string::npos) << bad;
+  EXPECT_NE(html.find("<h1>ParticleSSM shape analysis</h1>"), std::string::npos);
+  EXPECT_NE(html.find("patient vs control"), std::string::npos);
+  EXPECT_NE(html.find("<td>999</td>"), std::string::npos);  // permutations column
+}
+
+TEST(Report, NoGroupsNoMeshesDegenerateStillWritesAReport) {
+  const fs::path dir = freshDir("report-degenerate");
+  AnalysisResults r = reporttest::syntheticEllipsoidResults(5, 40, false);
+  r.dims = 2;  // no surfaces for 2D
+  writeReport(r, dir.string(), ReportOptions());
+  const std::string html = slurp(dir / "report.html");
+  EXPECT_NE(html.find("No pictures: surfaces are reconstructed for 3D particles only"), std::string::npos);
+  EXPECT_NE(html.find("fewer than two groups"), std::string::npos);
+  // Zero variance: no modes, the report says so.
+  AnalysisResults z = reporttest::syntheticEllipsoidResults(5, 40, false);
+  z.eigenvalues.resize(0);
+  z.explainedVariance.resize(0);
+  z.cumulativeVariance.resize(0);
+  z.modes.resize(z.mean.size(), 0);
+  z.scores.resize(5, 0);
+  z.parallelAnalysisThreshold.resize(0);
+  const fs::path dz = freshDir("report-zero");
+  writeReport(z, dz.string(), ReportOptions());
+  EXPECT_NE(slurp(dz / "report.html").find("zero variance"), std::string::npos);
+}
+
+TEST(Report, RejectsImageFolderOutsideTheOutput) {
+  ReportOptions o;
+  o.imageDir = "../elsewhere";
+  EXPECT_THROW(writeReport(reporttest::syntheticEllipsoidResults(5, 40, false), freshDir("report-bad").string(), o),
+               InvalidArgument);
+}

@@ -202,48 +202,22 @@ void ImplicitSurfaceDomain<D>::evaluate(const Point& x, double* value, Point* gr
     const bool interior = base >= 0 && base + 3 < n;
     for (int j = 0; j < 4; ++j) idx[a][j] = interior ? base + j : mirror(base + j, n);
   }
+  // 2D is the 3D loop with a single z tap of weight (1, 0, 0): one code path for both.
   const float* c = coeff_.values.data();
-  double v = 0;
-  Point gu = Point::Zero();
-  Mat hu = Mat::Zero();
+  const std::size_t sy = std::size_t(coeff_.size[0]);
+  const std::size_t sz = D == 3 ? sy * std::size_t(coeff_.size[1]) : 0;
+  const int nz = D == 3 ? 4 : 1;
+  double v = 0, g3[3] = {0, 0, 0}, h3[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
   const bool wantG = gradient != nullptr || hessian != nullptr;
   const bool wantH = hessian != nullptr;
-  if constexpr (D == 3) {
-    const std::size_t sy = std::size_t(coeff_.size[0]);
-    const std::size_t sz = sy * std::size_t(coeff_.size[1]);
-    for (int kz = 0; kz < 4; ++kz)
-      for (int ky = 0; ky < 4; ++ky) {
-        const float* row = c + std::size_t(idx[2][kz]) * sz + std::size_t(idx[1][ky]) * sy;
-        // 1D sums along x for derivative orders 0, 1, 2.
-        double r0 = 0, r1 = 0, r2 = 0;
-        for (int kx = 0; kx < 4; ++kx) {
-          const double cv = row[idx[0][kx]];
-          r0 += w[0].w[0][kx] * cv;
-          r1 += w[0].w[1][kx] * cv;
-          r2 += w[0].w[2][kx] * cv;
-        }
-        const double y0 = w[1].w[0][ky], y1 = w[1].w[1][ky], y2 = w[1].w[2][ky];
-        const double z0 = w[2].w[0][kz], z1 = w[2].w[1][kz], z2 = w[2].w[2][kz];
-        v += r0 * y0 * z0;
-        if (wantG) {
-          gu(0) += r1 * y0 * z0;
-          gu(1) += r0 * y1 * z0;
-          gu(2) += r0 * y0 * z1;
-        }
-        if (wantH) {
-          hu(0, 0) += r2 * y0 * z0;
-          hu(1, 1) += r0 * y2 * z0;
-          hu(2, 2) += r0 * y0 * z2;
-          hu(0, 1) += r1 * y1 * z0;
-          hu(0, 2) += r1 * y0 * z1;
-          hu(1, 2) += r0 * y1 * z1;
-        }
-      }
-  } else {
-    const std::size_t sy = std::size_t(coeff_.size[0]);
+  for (int kz = 0; kz < nz; ++kz) {
+    const std::size_t zoff = D == 3 ? std::size_t(idx[D - 1][kz]) * sz : 0;
+    const double z0 = D == 3 ? w[D - 1].w[0][kz] : 1.0;
+    const double z1 = D == 3 ? w[D - 1].w[1][kz] : 0.0;
+    const double z2 = D == 3 ? w[D - 1].w[2][kz] : 0.0;
     for (int ky = 0; ky < 4; ++ky) {
-      const float* row = c + std::size_t(idx[1][ky]) * sy;
-      double r0 = 0, r1 = 0, r2 = 0;
+      const float* row = c + zoff + std::size_t(idx[1][ky]) * sy;
+      double r0 = 0, r1 = 0, r2 = 0;  // 1D sums along x for derivative orders 0, 1, 2
       for (int kx = 0; kx < 4; ++kx) {
         const double cv = row[idx[0][kx]];
         r0 += w[0].w[0][kx] * cv;
@@ -251,26 +225,32 @@ void ImplicitSurfaceDomain<D>::evaluate(const Point& x, double* value, Point* gr
         r2 += w[0].w[2][kx] * cv;
       }
       const double y0 = w[1].w[0][ky], y1 = w[1].w[1][ky], y2 = w[1].w[2][ky];
-      v += r0 * y0;
+      v += r0 * y0 * z0;
       if (wantG) {
-        gu(0) += r1 * y0;
-        gu(1) += r0 * y1;
+        g3[0] += r1 * y0 * z0;
+        g3[1] += r0 * y1 * z0;
+        g3[2] += r0 * y0 * z1;
       }
       if (wantH) {
-        hu(0, 0) += r2 * y0;
-        hu(1, 1) += r0 * y2;
-        hu(0, 1) += r1 * y1;
+        h3[0][0] += r2 * y0 * z0;
+        h3[1][1] += r0 * y2 * z0;
+        h3[2][2] += r0 * y0 * z2;
+        h3[0][1] += r1 * y1 * z0;
+        h3[0][2] += r1 * y0 * z1;
+        h3[1][2] += r0 * y1 * z1;
       }
     }
+  }
+  Point gu;
+  Mat hu;
+  for (unsigned a = 0; a < D; ++a) {
+    gu(a) = g3[a];
+    for (unsigned b = a; b < D; ++b) hu(a, b) = hu(b, a) = h3[a][b];
   }
   if (value) *value = v;
   // Chain rule to physical coordinates: u = M (x - origin).
   if (gradient) *gradient = indexFromPhysical_.transpose() * gu;
-  if (hessian) {
-    for (unsigned a = 0; a < D; ++a)
-      for (unsigned b = 0; b < a; ++b) hu(a, b) = hu(b, a);
-    *hessian = indexFromPhysical_.transpose() * hu * indexFromPhysical_;
-  }
+  if (hessian) *hessian = indexFromPhysical_.transpose() * hu * indexFromPhysical_;
 }
 
 template <unsigned D>

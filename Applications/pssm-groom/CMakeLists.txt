@@ -1,0 +1,1 @@
+pssm_add_tool(NAME pssm-groom SOURCES main.cxx LIBS ParticleSSM::Groom pssmToolSupport)

@@ -1,0 +1,64 @@
+#pragma once
+// One grooming step and the per-subject state it transforms. Steps are small: each has its own
+// parameter table (StepCatalog.h), checks which kind of image it accepts when the pipeline is built,
+// and applies itself to one subject at a time. Steps that need the whole cohort (common crop box,
+// finest spacing, alignment reference) first summarize every subject, then prepare() once.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "pssm/Common/TriangleMesh.h"
+#include "pssm/Common/Types.h"
+#include "pssm/IO/ImageIO.h"
+
+namespace pssm::groom {
+
+/// What the current image holds. Raw: the input as read; Binary: 0/1; LevelSet: a smooth function,
+/// negative inside, zero on the surface (antialias output, voxel units); Distance: signed distance in
+/// physical units, negative inside.
+enum class ImageKind { Raw, Binary, LevelSet, Distance };
+const char* kindName(ImageKind k);
+
+struct SubjectState {
+  std::size_t index = 0;
+  std::string name;
+  FloatImage3::Pointer image;
+  ImageKind kind = ImageKind::Raw;
+  /// Maps a point of the current (groomed) physical space to the input image's physical space.
+  Matrix4 toOriginal = Matrix4::Identity();
+  /// A computed alignment not applied to the image (groomed -> aligned), when hasAlignment.
+  Matrix4 alignment = Matrix4::Identity();
+  bool hasAlignment = false;
+  bool hasMesh = false;
+  TriangleMesh mesh;
+  std::string meshExtension;  ///< e.g. ".vtk", set by the surface step
+  double inputVolume = 0;  ///< segmentation volume after label selection (physical units^3)
+  std::vector<std::string> warnings;
+};
+
+/// What a cohort step learns from one subject (small: numbers and at most a decimated mesh).
+struct CohortSummary {
+  std::vector<double> numbers;
+  TriangleMesh mesh;
+};
+
+class Step {
+public:
+  virtual ~Step() = default;
+  virtual std::string name() const = 0;
+  virtual bool accepts(ImageKind k) const = 0;
+  virtual ImageKind produces(ImageKind in) const { return in; }
+  virtual bool needsCohort() const { return false; }
+  virtual CohortSummary summarize(const SubjectState& s) const { return {}; }
+  /// Called once with the summaries of every subject still in the cohort (same order as `names`).
+  virtual void prepare(const std::vector<CohortSummary>& summaries, const std::vector<std::string>& names) {}
+  /// Thread-safe: called concurrently for different subjects.
+  virtual void apply(SubjectState& s) const = 0;
+};
+
+/// Value below which a voxel counts as inside for `kind` (binaries hold 1 inside).
+bool insideIsBelow(ImageKind kind);
+/// The current image as a negative-inside level set (binaries: 0.5 - b; others: the image itself).
+FloatImage3::Pointer insideLevelSet(const SubjectState& s);
+
+}  // namespace pssm::groom

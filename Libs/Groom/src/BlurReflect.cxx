@@ -1,0 +1,128 @@
+// blur (physical sigma or auto from the local feature size) and reflect.
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "Steps.h"
+#include "pssm/Common/Exceptions.h"
+#include "pssm/Common/Logger.h"
+#include "pssm/Image/FeatureSize.h"
+#include "pssm/Image/Geometry.h"
+#include "pssm/Image/LevelSet.h"
+
+namespace pssm::groom {
+
+const ParameterTable& blurTable() {
+  static const ParameterTable t = [] {
+    ParameterTable t(
+        "groom_blur",
+        "Gaussian blur of the distance transform. sigma is in physical units, or 'auto': sigma = "
+        "auto_fraction x the shape's local feature size (the smallest medial radius inside or outside, i.e. half "
+        "the thinnest wall or narrowest gap), capped at auto_max_voxels voxels. A wall of half thickness t vanishes "
+        "under blur once sigma > 1.25 t; auto_fraction 0.5 keeps a 2.5x margin. See docs/algorithms/grooming.md.");
+    t.add("sigma", ParamType::String, "auto", "Standard deviation (physical units, or voxels with sigma_in_voxels), or auto.");
+    t.add("sigma_in_voxels", ParamType::Bool, "false",
+          "Read a numeric sigma in voxels of the smallest spacing (the reference system's v1.4 meaning).");
+    t.add("auto_fraction", ParamType::Double, "0.5", "auto: sigma as a fraction of the local feature size.")
+        .range(0.01, 1.25);
+    t.add("auto_max_voxels", ParamType::Double, "2", "auto: largest sigma, in voxels of the smallest spacing.")
+        .range(0.01, 100);
+    t.add("preserve_volume", ParamType::Bool, "true",
+          "Shift the blurred function by the constant that restores the interior volume before the blur (a "
+          "blurred distance function shrinks convex parts by about sigma^2 x mean curvature).");
+    t.addCheck([](const Parameters& p, std::vector<ParseIssue>& issues) {
+      const std::string s = p.getString("sigma");
+      double v = 0;
+      if (s != "auto" && (!parseDoubleStrict(s, v) || !(v > 0)))
+        issues.push_back(p.issue("sigma", "<sigma> must be 'auto' or a positive number, got '" + s + "'"));
+    });
+    return t;
+  }();
+  return t;
+}
+
+namespace {
+class BlurStep : public Step {
+public:
+  explicit BlurStep(const Parameters& p)
+      : automatic_(p.getString("sigma") == "auto"), inVoxels_(p.getBool("sigma_in_voxels")),
+        fraction_(p.getDouble("auto_fraction")), maxVoxels_(p.getDouble("auto_max_voxels")),
+        preserve_(p.getBool("preserve_volume")) {
+    if (!automatic_) parseDoubleStrict(p.getString("sigma"), sigma_);
+  }
+  std::string name() const override { return "blur"; }
+  bool accepts(ImageKind k) const override { return k == ImageKind::Distance; }
+  void apply(SubjectState& s) const override {
+    const double h = minSpacing(s.image.GetPointer());
+    double sigma = inVoxels_ ? sigma_ * h : sigma_;
+    if (automatic_) {
+      const FeatureSizeEstimate est = estimateFeatureSize<3>(s.image.GetPointer());
+      sigma = std::min(fraction_ * est.localFeatureSize, maxVoxels_ * h);
+      log::info("subject " + s.name + ": blur auto sigma " + formatDouble(sigma) + " (local feature size " +
+                formatDouble(est.localFeatureSize) + (est.insideMin ? ", a wall" : ", a gap") + ")");
+      if (sigma < 0.05 * h) {
+        s.warnings.push_back("blur: local feature size " + formatDouble(est.localFeatureSize) +
+                             " is below a voxel; blur skipped");
+        return;
+      }
+    }
+    const double before = preserve_ ? levelSetVolume(s.image.GetPointer(), h) : 0.0;
+    s.image = gaussianBlur<3>(s.image.GetPointer(), sigma);
+    if (preserve_ && !restoreVolume(s.image.GetPointer(), before, h))
+      s.warnings.push_back("blur: interior volume could not be restored within 3 voxels; left unshifted");
+  }
+
+private:
+  bool automatic_, inVoxels_;
+  double sigma_ = 0, fraction_, maxVoxels_;
+  bool preserve_;
+};
+}  // namespace
+std::unique_ptr<Step> make_blur(const Parameters& p) { return std::make_unique<BlurStep>(p); }
+
+// ---- reflect -------------------------------------------------------------------------------------
+const ParameterTable& reflectTable() {
+  static const ParameterTable t = [] {
+    ParameterTable t("groom_reflect",
+                     "Mirrors the listed subjects (e.g. left structures among right ones) about the plane through "
+                     "the physical origin perpendicular to axis; run after center so that plane passes through the "
+                     "shape. Needs identity image directions (resample first otherwise).");
+    t.add("axis", ParamType::String, "X", "X, Y or Z.");
+    t.add("subjects", ParamType::StringList, "", "Names of the subjects to reflect (input file names without extension).");
+    t.addCheck([](const Parameters& p, std::vector<ParseIssue>& issues) {
+      const std::string a = p.getString("axis");
+      if (a != "X" && a != "Y" && a != "Z") issues.push_back(p.issue("axis", "<axis> must be X, Y or Z, got '" + a + "'"));
+    });
+    return t;
+  }();
+  return t;
+}
+namespace {
+class ReflectStep : public Step {
+public:
+  explicit ReflectStep(const Parameters& p) {
+    const std::string a = p.getString("axis");
+    axis_ = a == "X" ? 0u : a == "Y" ? 1u : 2u;
+    for (const auto& s : p.getStringList("subjects")) subjects_.insert(s);
+  }
+  std::string name() const override { return "reflect"; }
+  bool accepts(ImageKind k) const override { return k != ImageKind::Raw; }
+  void prepare(const std::vector<CohortSummary>&, const std::vector<std::string>&) override {}
+  void apply(SubjectState& s) const override {
+    if (!subjects_.count(s.name)) return;
+    s.image = reflectAboutOrigin<3>(s.image.GetPointer(), axis_);
+    Matrix4 R = Matrix4::Identity();
+    R(axis_, axis_) = -1;
+    s.toOriginal = s.toOriginal * R;
+  }
+  const std::set<std::string>& subjects() const { return subjects_; }
+
+private:
+  unsigned axis_;
+  std::set<std::string> subjects_;
+};
+}  // namespace
+std::unique_ptr<Step> make_reflect(const Parameters& p) { return std::make_unique<ReflectStep>(p); }
+
+}  // namespace pssm::groom

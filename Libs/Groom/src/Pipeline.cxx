@@ -1,0 +1,330 @@
+#include "pssm/Groom/Pipeline.h"
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "pssm/Common/AtomicFile.h"
+#include "pssm/Common/Exceptions.h"
+#include "pssm/Common/Logger.h"
+#include "pssm/Common/Progress.h"
+#include "pssm/Common/Threads.h"
+#include "pssm/Groom/StepCatalog.h"
+#include "pssm/IO/MeshIO.h"
+#include "pssm/IO/ParticleFile.h"
+#include "pssm/Image/Binary.h"
+#include "pssm/Image/Geometry.h"
+#include "pssm/Image/ItkThreads.h"
+#include "pssm/Image/LevelSet.h"
+
+namespace fs = std::filesystem;
+
+namespace pssm::groom {
+
+std::size_t GroomResult::failed() const {
+  std::size_t n = 0;
+  for (const auto& s : subjects) n += !s.ok;
+  return n;
+}
+
+Pipeline::Pipeline() = default;
+Pipeline::~Pipeline() = default;
+Pipeline::Pipeline(Pipeline&&) noexcept = default;
+Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
+
+void Pipeline::add(std::unique_ptr<Step> step) {
+  if (steps_.empty() && step->name() != "binarize") steps_.push_back(makeDefaultStep("binarize"));
+  steps_.push_back(std::move(step));
+}
+
+std::vector<std::string> Pipeline::stepNames() const {
+  std::vector<std::string> n;
+  for (const auto& s : steps_) n.push_back(s->name());
+  return n;
+}
+
+void Pipeline::check() const {
+  if (steps_.empty()) throw InvalidArgument("the groom pipeline has no steps");
+  ImageKind kind = ImageKind::Raw;
+  for (std::size_t i = 0; i < steps_.size(); ++i) {
+    const Step& s = *steps_[i];
+    if (!s.accepts(kind))
+      throw InvalidArgument("groom step " + std::to_string(i + 1) + " '" + s.name() + "' cannot take a " +
+                            kindName(kind) + (i ? " (made by step '" + steps_[i - 1]->name() + "')" : ""));
+    if (s.name() == "binarize" && i != 0) throw InvalidArgument("groom step 'binarize' must come first");
+    if (s.name() == "surface" && i + 1 != steps_.size())
+      throw InvalidArgument("groom step 'surface' must be the last step");
+    kind = s.produces(kind);
+  }
+}
+
+std::string subjectName(const std::string& path) {
+  std::string n = fs::path(path).filename().string();
+  for (const char* ext : {".nii.gz", ".nrrd", ".nhdr", ".nii", ".mha", ".mhd"}) {
+    const std::string e(ext);
+    if (n.size() > e.size() && n.compare(n.size() - e.size(), e.size(), e) == 0) return n.substr(0, n.size() - e.size());
+  }
+  return fs::path(n).stem().string();
+}
+
+std::string companionPath(const std::string& output, const std::string& suffix) {
+  const std::string dir = fs::path(output).parent_path().string();
+  const std::string base = subjectName(output) + suffix;
+  return dir.empty() ? base : (fs::path(dir) / base).string();
+}
+
+namespace {
+struct Failure {
+  std::string message;
+  int code = 0;
+};
+
+struct PendingFile {
+  std::string tmp, final;
+};
+
+std::string describe(const std::string& name, const std::string& input, const std::string& message) {
+  return "subject " + name + " (" + input + "): " + message;
+}
+
+[[noreturn]] void throwFailures(const std::vector<Failure>& failures, const std::vector<std::string>& names,
+                                const std::vector<std::string>& inputs, const std::string& when) {
+  std::string msg;
+  std::size_t n = 0;
+  bool allRuntime = true;
+  for (std::size_t i = 0; i < failures.size(); ++i) {
+    if (failures[i].message.empty()) continue;
+    ++n;
+    allRuntime = allRuntime && failures[i].code == 1;
+    msg += "\n" + describe(names[i], inputs[i], failures[i].message);
+  }
+  msg = "groom failed for " + std::to_string(n) + " of " + std::to_string(failures.size()) + " subjects " + when +
+        "; nothing was written (--keep-going grooms the others)" + msg;
+  if (allRuntime) throw NumericalError(msg);
+  throw InvalidArgument(msg);
+}
+
+void removeAll(const std::vector<std::vector<PendingFile>>& pending) {
+  for (const auto& list : pending)
+    for (const auto& f : list) {
+      std::error_code ec;
+      fs::remove(f.tmp, ec);
+    }
+}
+}  // namespace
+
+GroomResult Pipeline::run(const GroomJob& job) {
+  check();
+  const std::size_t n = job.inputs.size();
+  if (n == 0) throw InvalidArgument("groom: no input subjects");
+  if (job.outputs.size() != n)
+    throw InvalidArgument("groom: " + std::to_string(n) + " inputs but " + std::to_string(job.outputs.size()) +
+                          " outputs; give one output per input");
+
+  GroomResult result;
+  result.subjects.resize(n);
+  std::vector<std::string> names(n);
+  std::map<std::string, int> seen;
+  for (std::size_t i = 0; i < n; ++i) {
+    names[i] = subjectName(job.inputs[i]);
+    if (seen[names[i]]++) names[i] += "#" + std::to_string(i + 1);
+    auto& r = result.subjects[i];
+    r.name = names[i];
+    r.input = job.inputs[i];
+    r.output = job.outputs[i];
+    if (job.writeTransforms) r.transformPath = companionPath(r.output, ".transform.txt");
+  }
+  // Outputs must be distinct and must not overwrite any input.
+  std::set<std::string> outs;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string canon = fs::weakly_canonical(fs::absolute(job.outputs[i])).string();
+    if (!outs.insert(canon).second)
+      throw InvalidArgument(describe(names[i], job.inputs[i], "output '" + job.outputs[i] + "' is also the output of another subject"));
+    for (const auto& out : {job.outputs[i], result.subjects[i].transformPath})
+      if (!out.empty())
+        for (const auto& in : job.inputs) {
+          try {
+            ensureNotOverwritingInput(out, in);
+          } catch (const InvalidArgument& e) {
+            throw InvalidArgument(describe(names[i], job.inputs[i], e.what()));
+          }
+        }
+  }
+
+  std::vector<Failure> failures(n);
+  auto alive = [&](std::size_t i) { return failures[i].message.empty(); };
+  auto fail = [&](std::size_t i, const std::exception& e) { failures[i] = {e.what(), exitCodeFor(e)}; };
+  auto stopIfFailed = [&](const std::string& when) {
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) any = any || !alive(i);
+    if (any && !job.keepGoing) throwFailures(failures, names, job.inputs, when);
+  };
+
+  // Header check: every subject is a readable 3D image.
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      const ImageInfo info = readImageInfo(job.inputs[i]);
+      if (info.dimension != 3)
+        throw InvalidArgument("image is " + std::to_string(info.dimension) + "D but this cohort is groomed in 3D");
+    } catch (const std::exception& e) {
+      fail(i, e);
+    }
+  }
+  stopIfFailed("while reading headers");
+
+  const int threads = threadCount();
+  ScopedItkThreads itkThreads(threads > 1 && n > 1 ? 1 : threads);
+  auto runUpTo = [&](std::size_t i, std::size_t upto) {
+    SubjectState s;
+    s.index = i;
+    s.name = names[i];
+    s.image = readImage<3>(job.inputs[i]);
+    for (std::size_t k = 0; k < upto; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      steps_[k]->apply(s);
+      if (Logger::instance().enabled(LogLevel::Debug))
+        log::debug("subject " + s.name + ": " + steps_[k]->name() + " " +
+                   std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) + " s");
+    }
+    return s;
+  };
+
+  // Summarizing passes, one per cohort step; the first also validates every subject. Without
+  // cohort steps, a validation pass runs the first step (label selection) on everyone.
+  std::vector<std::size_t> cohortSteps;
+  for (std::size_t k = 0; k < steps_.size(); ++k)
+    if (steps_[k]->needsCohort()) cohortSteps.push_back(k);
+  const bool validationPass = cohortSteps.empty() || cohortSteps.front() > 1;
+  if (validationPass) {
+    Progress progress("groom: validate", n);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long i = 0; i < long(n); ++i) {
+      try {
+        runUpTo(std::size_t(i), 1);
+      } catch (const std::exception& e) {
+        fail(std::size_t(i), e);
+      }
+      progress.increment();
+    }
+    progress.finish();
+    stopIfFailed("while validating inputs");
+  }
+  for (std::size_t c : cohortSteps) {
+    std::vector<CohortSummary> sums(n);
+    Progress progress("groom: " + steps_[c]->name() + " (cohort pass)", n);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long i = 0; i < long(n); ++i) {
+      if (!alive(std::size_t(i))) continue;
+      try {
+        SubjectState s = runUpTo(std::size_t(i), c);
+        sums[std::size_t(i)] = steps_[c]->summarize(s);
+      } catch (const std::exception& e) {
+        fail(std::size_t(i), e);
+      }
+      progress.increment();
+    }
+    progress.finish();
+    stopIfFailed("before step '" + steps_[c]->name() + "'");
+    std::vector<CohortSummary> kept;
+    std::vector<std::string> keptNames;
+    for (std::size_t i = 0; i < n; ++i)
+      if (alive(i)) {
+        kept.push_back(std::move(sums[i]));
+        keptNames.push_back(names[i]);
+      }
+    steps_[c]->prepare(kept, keptNames);
+  }
+
+  // Final pass: groom and write everything under temporary names.
+  std::vector<std::vector<PendingFile>> pending(n);
+  {
+    Progress progress("groom", n);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long li = 0; li < long(n); ++li) {
+      const std::size_t i = std::size_t(li);
+      if (!alive(i)) continue;
+      auto& r = result.subjects[i];
+      try {
+        SubjectState s = runUpTo(i, steps_.size());
+        auto stage = [&](const std::string& final) {
+          pending[i].push_back({temporarySibling(final), final});
+          return pending[i].back().tmp;
+        };
+        writeImage<3>(stage(r.output), s.image.GetPointer());
+        if (!r.transformPath.empty()) writeTransformText(stage(r.transformPath), s.toOriginal);
+        if (s.hasMesh) {
+          r.meshPath = companionPath(r.output, s.meshExtension);
+          writeMesh(stage(r.meshPath), s.mesh);
+        }
+        if (s.hasAlignment) {
+          r.alignmentPath = companionPath(r.output, ".alignment.txt");
+          writeTransformText(stage(r.alignmentPath), s.alignment);
+        }
+        auto ls = insideLevelSet(s);
+        r.inputVolume = s.inputVolume;
+        r.outputVolume = s.kind == ImageKind::Binary
+                             ? double(countForeground<3>(s.image.GetPointer())) * s.image->GetSpacing()[0] *
+                                   s.image->GetSpacing()[1] * s.image->GetSpacing()[2]
+                             : interiorVolume<3>(ls.GetPointer());
+        PhysVec<3> lo{}, hi{};
+        if (boundingBoxBelow<3>(ls.GetPointer(), 0.0f, lo, hi)) {
+          r.bboxLo = lo;
+          r.bboxHi = hi;
+        } else {
+          s.warnings.push_back("the groomed shape is empty");
+        }
+        const ImageGrid<3> g = gridOf<3>(s.image.GetPointer());
+        r.spacing = g.spacing;
+        r.origin = g.origin;
+        r.size = g.size;
+        r.toOriginal = s.toOriginal;
+        r.warnings = s.warnings;
+        r.ok = true;
+      } catch (const std::exception& e) {
+        fail(i, e);
+      }
+      progress.increment();
+    }
+    progress.finish();
+  }
+  bool anyFailed = false;
+  for (std::size_t i = 0; i < n; ++i) anyFailed = anyFailed || !alive(i);
+  if (anyFailed && !job.keepGoing) {
+    removeAll(pending);
+    throwFailures(failures, names, job.inputs, "while grooming");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& r = result.subjects[i];
+    if (!alive(i)) {
+      r.ok = false;
+      r.error = failures[i].message;
+      r.errorCode = failures[i].code;
+      for (const auto& f : pending[i]) {
+        std::error_code ec;
+        fs::remove(f.tmp, ec);
+      }
+      log::error(describe(names[i], job.inputs[i], failures[i].message));
+      continue;
+    }
+    for (const auto& f : pending[i]) {
+      std::error_code ec;
+      fs::rename(f.tmp, f.final, ec);
+      if (ec) throw IOError("cannot rename temporary file to '" + f.final + "': " + ec.message());
+    }
+    for (const auto& w : r.warnings) log::warning("subject " + r.name + ": " + w);
+  }
+  if (!job.reportPath.empty()) writeGroomReport(job.reportPath, result);
+  if (!job.cohortTransformFile.empty()) {
+    if (anyFailed) {
+      log::warning("transform file " + job.cohortTransformFile + " not written: some subjects failed");
+    } else {
+      std::vector<Matrix4> all;
+      for (const auto& r : result.subjects) all.push_back(r.toOriginal);
+      writeTransformFile(job.cohortTransformFile, all);
+    }
+  }
+  return result;
+}
+
+}  // namespace pssm::groom

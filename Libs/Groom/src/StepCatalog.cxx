@@ -1,0 +1,122 @@
+#include "pssm/Groom/StepCatalog.h"
+
+#include <algorithm>
+
+#include "Steps.h"
+#include "pssm/Image/LevelSet.h"
+
+namespace pssm::groom {
+
+const char* kindName(ImageKind k) {
+  switch (k) {
+    case ImageKind::Raw: return "raw segmentation";
+    case ImageKind::Binary: return "binary segmentation";
+    case ImageKind::LevelSet: return "level set";
+    case ImageKind::Distance: return "distance transform";
+  }
+  return "?";
+}
+
+bool insideIsBelow(ImageKind kind) { return kind != ImageKind::Binary && kind != ImageKind::Raw; }
+
+FloatImage3::Pointer insideLevelSet(const SubjectState& s) {
+  if (s.kind == ImageKind::Binary) return binaryToLevelSet<3>(s.image.GetPointer());
+  return s.image;
+}
+
+double voxelVolume(const FloatImage3* image) {
+  const auto sp = image->GetSpacing();
+  return sp[0] * sp[1] * sp[2];
+}
+
+double minSpacing(const FloatImage3* image) {
+  const auto sp = image->GetSpacing();
+  return std::min({double(sp[0]), double(sp[1]), double(sp[2])});
+}
+
+Matrix4 translation(double x, double y, double z) {
+  Matrix4 T = Matrix4::Identity();
+  T(0, 3) = x;
+  T(1, 3) = y;
+  T(2, 3) = z;
+  return T;
+}
+
+/// Interior volume of `band + c` (voxels within 4h of the surface) plus `deep` fully inside voxels.
+static double shiftedVolume(const std::vector<float>& band, double deep, double c, double h, double voxel) {
+  double sum = deep;
+  for (float v : band) sum += std::clamp(0.5 - (double(v) + c) / h, 0.0, 1.0);
+  return sum * voxel;
+}
+
+static void splitBand(const FloatImage3* image, double band, std::vector<float>& near, double& deep) {
+  const float* buf = image->GetBufferPointer();
+  const std::size_t n = image->GetLargestPossibleRegion().GetNumberOfPixels();
+  deep = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (buf[i] < -band) deep += 1;
+    else if (buf[i] < band) near.push_back(buf[i]);
+  }
+}
+
+double levelSetVolume(const FloatImage3* image, double h) {
+  std::vector<float> near;
+  double deep = 0;
+  splitBand(image, 4 * h, near, deep);
+  return shiftedVolume(near, deep, 0.0, h, voxelVolume(image));
+}
+
+bool restoreVolume(FloatImage3* image, double target, double h) {
+  std::vector<float> near;
+  double deep = 0;
+  splitBand(image, 4 * h, near, deep);
+  const double voxel = voxelVolume(image);
+  double lo = -3 * h, hi = 3 * h;  // the volume decreases as the shift grows
+  if (shiftedVolume(near, deep, lo, h, voxel) < target || shiftedVolume(near, deep, hi, h, voxel) > target) return false;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (shiftedVolume(near, deep, mid, h, voxel) > target ? lo : hi) = mid;
+  }
+  const float c = float(0.5 * (lo + hi));
+  float* buf = image->GetBufferPointer();
+  const std::size_t n = image->GetLargestPossibleRegion().GetNumberOfPixels();
+  for (std::size_t i = 0; i < n; ++i) buf[i] += c;
+  return true;
+}
+
+const std::vector<StepInfo>& stepCatalog() {
+  static const std::vector<StepInfo> catalog = {
+      {"binarize", "select one label (or threshold) and reject non-binary input", binarizeTable, make_binarize},
+      {"isolate", "keep the largest connected component", isolateTable, make_isolate},
+      {"fill_holes", "fill interior holes", fill_holesTable, make_fill_holes},
+      {"resample", "binary-aware isotropic resampling", resampleTable, make_resample},
+      {"pad", "pad every side", padTable, make_pad},
+      {"center", "move the centre of mass or box centre to the origin", centerTable, make_center},
+      {"crop", "crop every subject to one common box", cropTable, make_crop},
+      {"reflect", "mirror chosen subjects about an axis", reflectTable, make_reflect},
+      {"antialias", "antialias the binary into a smooth level set", antialiasTable, make_antialias},
+      {"distance", "signed distance transform", distanceTable, make_distance},
+      {"blur", "Gaussian blur (physical sigma or auto)", blurTable, make_blur},
+      {"align", "rigid/similarity ICP alignment to a reference", alignTable, make_align},
+      {"surface", "extract, smooth and decimate the surface mesh", surfaceTable, make_surface},
+  };
+  return catalog;
+}
+
+const StepInfo* findStep(const std::string& name) {
+  for (const auto& s : stepCatalog())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::unique_ptr<Step> makeDefaultStep(const std::string& name) {
+  const StepInfo* info = findStep(name);
+  if (!info) throw InvalidArgument("unknown groom step '" + name + "'");
+  Parameters p(info->table());
+  std::vector<ParseIssue> issues;
+  p.validate(issues, {});
+  if (!issues.empty()) throw ParseError(issues);
+  return info->make(p);
+}
+
+}  // namespace pssm::groom

@@ -165,44 +165,47 @@ TEST(Cohort, ToriReachTheTargetR2) {
   EXPECT_NEAR(sum / cohorts, targetR2ForPValue(0.01, 40), 0.02);
 }
 
-TEST(Cohort, MixedEffectsSlopesAverageToTheFixedEffects) {
+TEST(Cohort, MixedEffectsModelStatistics) {
   // times in [2, 6]: r stays far from 0, so no individual is redrawn and the model is untruncated
-  const int m = 400;
+  const int m = 2000;
   const Cohort c = drawCohort(optionsFor("longitudinal_torus", {{"count", std::to_string(m)}, {"ground_truth_points", "0"},
                                                                 {"time_max", "6"}}));
   ASSERT_EQ(c.summary.at(0), std::make_pair(std::string("redrawn_individuals"), std::string("0")));
   ASSERT_EQ(c.shapes.size(), static_cast<size_t>(3 * m));
-  // ordinary least squares slope of each individual's R and r over its time points
-  std::vector<double> slopesR, slopesr, bR;
-  for (int i = 0; i < m; ++i) {
-    std::vector<double> t, R, r;
-    for (const auto& s : c.shapes)
-      if (s.subject == i) {
-        t.push_back(s.time);
-        R.push_back(s.values[0]);
-        r.push_back(s.values[1]);
-        if (t.size() == 1) bR.push_back(s.values[2]);
-        EXPECT_GE(s.time, 2.0);
-        EXPECT_LT(s.time, 6.0);
-      }
-    ASSERT_EQ(t.size(), 3u);
-    const double mt = std::accumulate(t.begin(), t.end(), 0.0) / 3;
-    double stt = 0, sR = 0, sr = 0;
-    for (int j = 0; j < 3; ++j) {
-      stt += (t[j] - mt) * (t[j] - mt);
-      sR += (t[j] - mt) * R[j];
-      sr += (t[j] - mt) * r[j];
+  // the individuals' slopes (fixed + random) average to the fixed slope; the random effects have
+  // the configured sd; residuals about each individual's line are the N(0, 0.3) errors
+  double slopeR = 0, sloper = 0, bsq = 0, res = 0, resSq = 0;
+  for (const auto& s : c.shapes) {
+    EXPECT_GE(s.time, 2.0);
+    EXPECT_LT(s.time, 6.0);
+    const double lineR = (2 + s.values[2]) * s.time + 30 + s.values[3];
+    const double liner = (-1 + s.values[4]) * s.time + 15 + s.values[5];
+    res += (s.values[0] - lineR) + (s.values[1] - liner);
+    resSq += std::pow(s.values[0] - lineR, 2) + std::pow(s.values[1] - liner, 2);
+    if (s.name.back() == '0') {  // once per individual
+      slopeR += (2 + s.values[2]) / m;
+      sloper += (-1 + s.values[4]) / m;
+      bsq += (s.values[2] * s.values[2] + s.values[3] * s.values[3] + s.values[4] * s.values[4] + s.values[5] * s.values[5]) / (4.0 * m);
     }
-    slopesR.push_back(sR / stt);
-    slopesr.push_back(sr / stt);
   }
-  auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); };
-  // per-individual OLS slope sd ~ 0.44, so the mean of 400 has standard error ~ 0.022
-  EXPECT_NEAR(mean(slopesR), 2.0, 0.08);
-  EXPECT_NEAR(mean(slopesr), -1.0, 0.08);
-  double var = 0;
-  for (double b : bR) var += b * b;
-  EXPECT_NEAR(std::sqrt(var / bR.size()), 0.4, 0.05);  // random-effect sd
+  const double nres = 2.0 * c.shapes.size();
+  EXPECT_NEAR(slopeR, 2.0, 0.03);  // standard error 0.4 / sqrt(2000) = 0.009
+  EXPECT_NEAR(sloper, -1.0, 0.03);
+  EXPECT_NEAR(std::sqrt(bsq), 0.4, 0.01);
+  EXPECT_NEAR(res / nres, 0.0, 0.01);  // standard error 0.3 / sqrt(12000) = 0.003
+  EXPECT_NEAR(std::sqrt(resSq / nres), 0.3, 0.006);
+  // pooled least-squares slope of R on t over all shapes recovers the fixed slope
+  double mt = 0, mR = 0;
+  for (const auto& s : c.shapes) {
+    mt += s.time / c.shapes.size();
+    mR += s.values[0] / c.shapes.size();
+  }
+  double stt = 0, stR = 0;
+  for (const auto& s : c.shapes) {
+    stt += (s.time - mt) * (s.time - mt);
+    stR += (s.time - mt) * (s.values[0] - mR);
+  }
+  EXPECT_NEAR(stR / stt, 2.0, 0.1);
 }
 
 TEST(Cohort, DissertationLongitudinalDefaultsGiveValidTori) {

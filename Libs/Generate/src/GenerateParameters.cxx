@@ -27,7 +27,7 @@ void addGeneral(ParameterTable& t) {
   t.add("image_extension", PT::String, ".nrrd", "Segmentation format: .nrrd, .nhdr, .nii, .nii.gz, .mha or .mhd.");
   t.add("supersample", PT::Int, "1",
         "Samples per axis and voxel: 1 = the implicit function at the voxel centre decides; k > 1 = a voxel is 1 "
-        "when at least half of its k^D sub-voxel centres are inside.")
+        "when more than half of its k^D sub-voxel centres are inside (a tie goes to the voxel centre).")
       .range(1, 8);
   t.add("spacing", PT::DoubleList, "1", "Voxel spacing in mm: one value for all axes or one per axis.")
       .range(1e-6, kInf);
@@ -61,9 +61,9 @@ void addFamilies(ParameterTable& t) {
   t.add("ellipsoid_radius_max", PT::DoubleList, "16 12 9", "ellipsoid: upper bounds of the three radii (see above).")
       .range(1e-6, kInf);
   t.add("major_radius_intercept", PT::Double, "30", "torus: R = intercept + slope t + noise.").range(1e-6, kInf);
-  t.add("major_radius_slope", PT::Double, "6", "torus: slope of R in t.");
+  t.add("major_radius_slope", PT::Double, "3", "torus: slope of R in t.");
   t.add("minor_radius_intercept", PT::Double, "10", "torus: r = intercept + slope t + noise.").range(1e-6, kInf);
-  t.add("minor_radius_slope", PT::Double, "2", "torus: slope of r in t.");
+  t.add("minor_radius_slope", PT::Double, "1", "torus: slope of r in t.");
   t.add("t_min", PT::Double, "0", "torus: explanatory variable t ~ U(t_min, t_max).");
   t.add("t_max", PT::Double, "1", "torus: upper bound of t.");
   t.add("p_value", PT::Double, "0.01",

@@ -1,6 +1,6 @@
 // Voxelization by exact evaluation of the implicit function at voxel centres (optionally at
-// k^D sub-voxel centres with a majority vote). OpenMP over slices; every voxel is its own slot,
-// so the result does not depend on the thread count.
+// k^D sub-voxel centres with a majority vote, ties broken by the centre). OpenMP over slices;
+// every voxel is its own slot, so the result does not depend on the thread count.
 #include <cmath>
 
 #include "pssm/Generate/CohortWriter.h"
@@ -39,7 +39,8 @@ std::vector<float> evaluate(const Grid& g, const ImplicitShape<D>& shape, int su
             }
             inside += shape.value(q) <= 0 ? 1 : 0;
           }
-          v = 2 * inside >= subCount ? 1.0f : 0.0f;
+          // majority vote; a tie (even k) is broken by the voxel centre
+          v = 2 * inside > subCount || (2 * inside == subCount && shape.value(p) <= 0) ? 1.0f : 0.0f;
         }
         out[static_cast<size_t>((z * ny + y) * nx + x)] = v;
       }

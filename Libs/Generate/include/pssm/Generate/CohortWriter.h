@@ -23,8 +23,8 @@ struct WriteOptions {
 };
 
 /// Binary occupancy on the cohort grid (x fastest). supersample = 1: 1 where the implicit
-/// function is <= 0 at the voxel centre; k > 1: 1 where at least half of the k^D sub-voxel
-/// centres are inside.
+/// function is <= 0 at the voxel centre; k > 1: 1 where more than half of the k^D sub-voxel
+/// centres are inside (a tie, possible for even k, is decided by the voxel centre).
 std::vector<float> voxelize(const Cohort& cohort, std::size_t shape, int supersample = 1);
 /// The implicit function sampled at the voxel centres (negative inside).
 std::vector<float> sampleImplicit(const Cohort& cohort, std::size_t shape);

@@ -138,6 +138,17 @@ TEST_F(GenerateCli, WrittenImagesKeepTheGridAndPointsReadBack) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
 }
 
+TEST_F(GenerateCli, SegmentationMeshesAndMetaImages) {
+  const fs::path params = dir_ / "p.xml";
+  std::ofstream(params) << "<family>box_bump_3d</family>\n<count>2</count>\n<image_extension>.mha</image_extension>\n"
+                           "<write_meshes>1</write_meshes>\n<mesh_source>segmentation</mesh_source>\n"
+                           "<mesh_extension>.ply</mesh_extension>\n";
+  const ToolRun r = run(params.string() + " -q --output-dir " + (dir_ / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(pssm::readImageInfo((dir_ / "out" / "box_bump_3d_001.mha").string()).dimension, 3u);
+  EXPECT_GT(pssm::readMesh((dir_ / "out" / "box_bump_3d_001.ply").string()).numFaces(), 100);
+}
+
 TEST_F(GenerateCli, RefusesToOverwriteWithoutForce) {
   const std::string args = "--family sphere -q --output-dir " + (dir_ / "out").string();
   ASSERT_EQ(run(args).code, 0);

@@ -145,3 +145,18 @@ TEST(Mesh, MarchingCubesOfTheImplicitFunctionIsCloseToTheSurface) {
     EXPECT_NEAR(volume, 2 * M_PI * M_PI * R * r * r, 0.01 * 2 * M_PI * M_PI * R * r * r);  // outward orientation
   }
 }
+
+TEST(Mesh, MarchingCubesOfTheSegmentationEnclosesTheVoxelVolume) {
+  const Cohort c = drawCohort(optionsFor("ellipsoid", {{"count", "2"}}));
+  for (size_t k = 0; k < c.shapes.size(); ++k) {
+    const TriangleMesh m = contourField(c.grid, voxelize(c, k), 0.5);
+    double volume = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), d = m.V.row(m.F(f, 2));
+      volume += a.dot(b.cross(d)) / 6;
+    }
+    const auto& v = c.shapes[k].values;
+    const double exact = 4.0 / 3.0 * M_PI * v[0] * v[1] * v[2];
+    EXPECT_NEAR(volume, exact, 0.05 * exact);  // staircase surface through the voxel faces' midpoints
+  }
+}

@@ -262,3 +262,16 @@ TEST(Cohort, InvalidDrawsNameTheShape) {
     EXPECT_NE(std::string(e.what()).find("but the image grid covers only"), std::string::npos) << e.what();
   }
 }
+
+TEST(Cohort, DissertationParameterFilesDrawTheirCohorts) {
+  const std::string dir = std::string(PSSM_SOURCE_DIR) + "/Testing/Generate/data/dissertation/";
+  const std::vector<std::pair<std::string, size_t>> files = {
+      {"tori_p0.01.xml", 40}, {"tori_p0.1.xml", 40}, {"longitudinal_tori.xml", 33},
+      {"longitudinal_tori_two_groups.xml", 66}, {"coffee_beans_one_slot.xml", 10},
+      {"coffee_beans_two_slots.xml", 10}, {"box_bump_2d.xml", 24}, {"box_bump_3d.xml", 24}};
+  for (const auto& f : files) {
+    const Parameters p = parseParameterFile(dir + f.first, generateParameterTable());
+    const Cohort c = drawCohort(generateOptions(p));
+    EXPECT_EQ(c.shapes.size(), f.second) << f.first;
+  }
+}

@@ -2,6 +2,13 @@ if(NOT TARGET pssmAnalyze)
   return()
 endif()
 pssm_add_gtest(NAME AnalyzeTests
-  SOURCES EvaluationTest.cxx
+  SOURCES EvaluationTest.cxx GroupStatisticsTest.cxx
   LIBS ParticleSSM::Analyze
   LABEL unit)
+pssm_add_gtest(NAME AnalyzeCliTests
+  SOURCES AnalyzeCliTest.cxx
+  LIBS ParticleSSM::IO
+  LABEL integration)
+if(TARGET pssm-analyze)
+  add_dependencies(AnalyzeCliTests pssm-analyze)
+endif()

@@ -1,0 +1,269 @@
+// The tables pssm-analyze writes for people and their tools (CSV for R/Python, one JSON summary,
+// particle files of the mean, the modes and the group means).
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "pssm/Analyze/Analysis.h"
+#include "pssm/Common/AtomicFile.h"
+#include "pssm/Common/Exceptions.h"
+#include "pssm/IO/ParticleFile.h"
+#include "pssm/IO/Parameters.h"
+
+namespace fs = std::filesystem;
+
+namespace pssm {
+namespace {
+
+std::string num(double v) {
+  if (!std::isfinite(v)) throw NumericalError("analysis output: a non-finite value would be written");
+  return formatDouble17(v);
+}
+
+std::string safeName(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  return o.empty() ? "_" : o;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) o += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
+std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+
+std::string jsonArray(const Vector& v) {
+  std::string o = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) o += (i ? "," : "") + num(v(i));
+  return o + "]";
+}
+
+std::string jsonStrings(const std::vector<std::string>& v) {
+  std::string o = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) o += (i ? "," : "") + jsonString(v[i]);
+  return o + "]";
+}
+
+std::string jsonRows(const Matrix& m) {
+  std::string o = "[";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) o += (i ? "," : "") + jsonArray(m.row(i).transpose());
+  return o + "]";
+}
+
+std::string sigmaName(double sigma) { return (sigma > 0 ? "+" : "") + formatDouble(sigma) + "sd"; }
+
+class Writer {
+public:
+  Writer(const AnalysisResults& r) : r_(r), dir_(r.outputDir.empty() ? fs::current_path() : fs::path(r.outputDir)) {
+    fs::create_directories(dir_);
+  }
+  const std::vector<std::string>& files() const { return files_; }
+
+  void text(const std::string& rel, const std::string& content) {
+    const fs::path p = dir_ / rel;
+    fs::create_directories(p.parent_path());
+    writeFileAtomically(p.string(), [&](std::ostream& o) { o << content; });
+    files_.push_back(rel);
+  }
+
+  // A shape vector as particle files: one per domain (suffix _domain<d> with several domains).
+  void shape(const std::string& relBase, const Vector& v) {
+    const PointMatrix all = r_.toPoints(v);
+    Eigen::Index row = 0;
+    for (std::size_t d = 0; d < r_.particlesPerDomain.size(); ++d) {
+      const Eigen::Index m = r_.particlesPerDomain[d];
+      const std::string rel =
+          relBase + (r_.particlesPerDomain.size() > 1 ? "_domain" + std::to_string(d) : std::string()) + ".particles";
+      const fs::path p = dir_ / rel;
+      fs::create_directories(p.parent_path());
+      writeParticles(p.string(), all.middleRows(row, m));
+      files_.push_back(rel);
+      row += m;
+    }
+  }
+
+private:
+  const AnalysisResults& r_;
+  fs::path dir_;
+  std::vector<std::string> files_;
+};
+
+std::string eigenvalueTable(const AnalysisResults& r) {
+  std::ostringstream o;
+  o << "mode,eigenvalue,explained_variance,cumulative_variance,parallel_analysis_threshold\n";
+  for (Eigen::Index i = 0; i < r.eigenvalues.size(); ++i)
+    o << i + 1 << ',' << num(r.eigenvalues(i)) << ',' << num(r.explainedVariance(i)) << ','
+      << num(r.cumulativeVariance(i)) << ','
+      << (i < r.parallelAnalysisThreshold.size() ? num(r.parallelAnalysisThreshold(i)) : std::string()) << '\n';
+  return o.str();
+}
+
+std::string scoreTable(const AnalysisResults& r) {
+  std::ostringstream o;
+  o << "subject";
+  if (!r.groupLabels.empty()) o << ",group";
+  for (const auto& c : r.covariateNames) o << ',' << csvField(c);
+  for (Eigen::Index k = 0; k < r.scores.cols(); ++k) o << ",mode_" << k + 1;
+  o << '\n';
+  for (Eigen::Index i = 0; i < r.scores.rows(); ++i) {
+    o << csvField(r.subjectNames[std::size_t(i)]);
+    if (!r.groupLabels.empty()) o << ',' << csvField(r.groupLabels[std::size_t(i)]);
+    for (Eigen::Index c = 0; c < r.covariates.cols(); ++c) o << ',' << num(r.covariates(i, c));
+    for (Eigen::Index k = 0; k < r.scores.cols(); ++k) o << ',' << num(r.scores(i, k));
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string modeTable(const AnalysisResults& r) {
+  static const char* axes = "xyz";
+  std::ostringstream o;
+  o << "particle,coordinate,mean";
+  for (Eigen::Index k = 0; k < r.modes.cols(); ++k) o << ",mode_" << k + 1;
+  o << '\n';
+  for (Eigen::Index row = 0; row < r.modes.rows(); ++row) {
+    o << row / r.dims << ',' << axes[row % r.dims] << ',' << num(r.mean(row));
+    for (Eigen::Index k = 0; k < r.modes.cols(); ++k) o << ',' << num(r.modes(row, k));
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string groupTestTable(const AnalysisResults& r) {
+  std::ostringstream o;
+  o << "group_a,group_b,n_a,n_b,modes_used,hotelling_t2,f_statistic,df1,df2,f_p_value,permutation_p_value,"
+       "permutations,adjusted_p_value,correction\n";
+  for (const auto& c : r.groupComparisons)
+    o << csvField(c.groupA) << ',' << csvField(c.groupB) << ',' << c.countA << ',' << c.countB << ',' << c.modesUsed
+      << ',' << num(c.hotellingT2) << ',' << num(c.fStatistic) << ',' << c.fDf1 << ',' << c.fDf2 << ','
+      << num(c.fPValue) << ',' << num(c.permutationPValue) << ',' << c.permutations << ','
+      << num(c.permutationPValueAdjusted) << ',' << r.pairCorrection << '\n';
+  return o.str();
+}
+
+std::string particleTable(const AnalysisResults& r, const GroupComparison& c) {
+  static const char* axes = "xyz";
+  std::ostringstream o;
+  o << "particle";
+  for (int d = 0; d < r.dims; ++d) o << ",difference_" << axes[d];
+  o << ",difference_magnitude";
+  if (c.normalDisplacement.size() > 0) o << ",normal_displacement";
+  o << ",t2,p_value,p_value_fdr";
+  for (int d = 0; d < r.dims; ++d) o << ",lda_" << axes[d];
+  o << '\n';
+  for (Eigen::Index j = 0; j < r.particles; ++j) {
+    o << j;
+    for (int d = 0; d < r.dims; ++d) o << ',' << num(c.meanDifference(j, d));
+    o << ',' << num(c.differenceMagnitude(j));
+    if (c.normalDisplacement.size() > 0) o << ',' << num(c.normalDisplacement(j));
+    o << ',' << num(c.particleT2(j)) << ',' << num(c.particlePValues(j)) << ',' << num(c.particlePValuesFdr(j));
+    for (int d = 0; d < r.dims; ++d) o << ',' << num(c.ldaDisplacement(j, d));
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string curvesJson(const EvaluationCurves& c) {
+  Vector modes(Eigen::Index(c.modes.size()));
+  for (std::size_t i = 0; i < c.modes.size(); ++i) modes(Eigen::Index(i)) = c.modes[i];
+  return "{\"modes\":" + jsonArray(modes) + ",\"compactness\":" + jsonArray(c.compactness) +
+         ",\"compactness_se\":" + jsonArray(c.compactnessSe) + ",\"generalization\":" + jsonArray(c.generalization) +
+         ",\"generalization_se\":" + jsonArray(c.generalizationSe) + ",\"specificity\":" + jsonArray(c.specificity) +
+         ",\"specificity_se\":" + jsonArray(c.specificitySe) + "}";
+}
+
+std::string summaryJson(const AnalysisResults& r) {
+  std::ostringstream o;
+  std::string perDomain = "[";
+  for (std::size_t d = 0; d < r.particlesPerDomain.size(); ++d)
+    perDomain += (d ? "," : "") + std::to_string(r.particlesPerDomain[d]);
+  perDomain += "]";
+  o << "{\n\"tool\":\"pssm-analyze\",\n\"shapes\":" << r.shapes.cols() << ",\n\"dims\":" << r.dims
+    << ",\n\"particles\":" << r.particles << ",\n\"domains_per_shape\":" << r.domainsPerShape
+    << ",\n\"particles_per_domain\":" << perDomain << ",\n\"subjects\":" << jsonStrings(r.subjectNames)
+    << ",\n\"point_files\":" << jsonStrings(r.subjectFiles) << ",\n\"group_labels\":" << jsonStrings(r.groupLabels)
+    << ",\n\"group_names\":" << jsonStrings(r.groupNames) << ",\n\"covariate_names\":" << jsonStrings(r.covariateNames)
+    << ",\n\"covariates\":" << jsonRows(r.covariates) << ",\n\"pca\":{\"eigenvalues\":" << jsonArray(r.eigenvalues)
+    << ",\"explained_variance\":" << jsonArray(r.explainedVariance)
+    << ",\"cumulative_variance\":" << jsonArray(r.cumulativeVariance) << ",\"scores\":" << jsonRows(r.scores)
+    << "},\n\"parallel_analysis\":{\"retained_modes\":" << r.parallelAnalysisModes
+    << ",\"threshold\":" << jsonArray(r.parallelAnalysisThreshold) << "},\n\"evaluation\":{\"primary\":"
+    << jsonString(r.evaluationPrimary) << ",\"reference\":" << curvesJson(r.evaluationReference)
+    << ",\"standard\":" << curvesJson(r.evaluationStandard) << "},\n\"pair_correction\":" << jsonString(r.pairCorrection)
+    << ",\n\"group_tests\":[";
+  for (std::size_t i = 0; i < r.groupComparisons.size(); ++i) {
+    const GroupComparison& c = r.groupComparisons[i];
+    o << (i ? ",\n" : "\n") << "{\"group_a\":" << jsonString(c.groupA) << ",\"group_b\":" << jsonString(c.groupB)
+      << ",\"n_a\":" << c.countA << ",\"n_b\":" << c.countB << ",\"modes_used\":" << c.modesUsed
+      << ",\"hotelling_t2\":" << num(c.hotellingT2) << ",\"f_statistic\":" << num(c.fStatistic)
+      << ",\"df1\":" << c.fDf1 << ",\"df2\":" << c.fDf2 << ",\"f_p_value\":" << num(c.fPValue)
+      << ",\"permutation_p_value\":" << num(c.permutationPValue) << ",\"permutations\":" << c.permutations
+      << ",\"adjusted_p_value\":" << num(c.permutationPValueAdjusted) << "}";
+  }
+  o << "]\n}\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<std::string> writeAnalysisTables(const AnalysisResults& r, const AnalysisSettings& s) {
+  Writer w(r);
+  w.text("pca_eigenvalues.csv", eigenvalueTable(r));
+  w.text("pca_scores.csv", scoreTable(r));
+  w.text("pca_modes.csv", modeTable(r));
+  w.shape("mean_shape", r.mean);
+  const Eigen::Index modeFiles = std::min<Eigen::Index>(s.modeFiles, r.eigenvalues.size());
+  for (Eigen::Index m = 0; m < modeFiles; ++m)
+    for (double sigma : r.modeSigmas)
+      w.shape("modes/mode_" + std::to_string(m + 1) + "_" + sigmaName(sigma), r.modeShape(int(m), sigma));
+  writeEvaluationCsv((fs::path(r.outputDir.empty() ? fs::current_path() : fs::path(r.outputDir)) /
+                      "evaluation_reference.csv").string(), r.evaluationReference);
+  writeEvaluationCsv((fs::path(r.outputDir.empty() ? fs::current_path() : fs::path(r.outputDir)) /
+                      "evaluation_standard.csv").string(), r.evaluationStandard);
+  std::vector<std::string> files = w.files();
+  files.push_back("evaluation_reference.csv");
+  files.push_back("evaluation_standard.csv");
+  Writer g(r);
+  if (!r.groupComparisons.empty()) {
+    g.text("group_tests.csv", groupTestTable(r));
+    for (const auto& c : r.groupComparisons)
+      g.text("group_" + safeName(c.groupA) + "_vs_" + safeName(c.groupB) + "_particles.csv", particleTable(r, c));
+    for (const auto& name : r.groupNames) {
+      Vector sum = Vector::Zero(r.shapes.rows());
+      int n = 0;
+      for (std::size_t i = 0; i < r.groupLabels.size(); ++i)
+        if (r.groupLabels[i] == name) {
+          sum += r.shapes.col(Eigen::Index(i));
+          ++n;
+        }
+      g.shape("group_mean_" + safeName(name), sum / double(n));
+    }
+  }
+  g.text("analysis.json", summaryJson(r));
+  files.insert(files.end(), g.files().begin(), g.files().end());
+  return files;
+}
+
+}  // namespace pssm

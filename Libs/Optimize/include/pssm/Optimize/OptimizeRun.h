@@ -1,0 +1,47 @@
+#pragma once
+// The whole optimizer run of pssm-initialize / pssm-optimize from resolved settings:
+// setup (domains from distance transforms, constraints, transforms, initial particles) ->
+// schedule (split rounds, adaptivity, optimization; notes §1.3, §4.10) -> optimizer ->
+// outputs in output_dir. Resumable from its checkpoint. Library code: no stdout, no exit.
+#include <string>
+#include <vector>
+
+#include "pssm/Optimize/OptimizeParameters.h"
+
+namespace pssm {
+
+struct RunOptions {
+  bool initializeOnly = false;  ///< pssm-initialize: the split rounds only
+  bool resume = false;          ///< continue from output_dir/checkpoint.bin
+  bool showProgress = true;
+  /// Stop (throwing nothing) after this many iterations in total; -1 = never. Used by tests to
+  /// simulate an interrupted run; the checkpoint then holds the state to resume from.
+  long stopAfterIterations = -1;
+};
+
+struct PhaseTiming {
+  std::string name;
+  int iterations = 0;
+  double seconds = 0;
+};
+
+struct RunSummary {
+  int dimension = 3;
+  int shapes = 0, domainsPerShape = 1;
+  std::vector<int> particles;  ///< per domain type
+  std::vector<PhaseTiming> phases;
+  double finalSamplingEnergy = 0, finalCorrespondenceEnergy = 0, finalAlpha = 0;
+  long totalIterations = 0;
+  bool interrupted = false;  ///< stopAfterIterations reached
+  std::vector<std::string> localFiles, worldFiles;
+};
+
+/// Run and write every output. `params` (the parsed file) is recorded in the checkpoint and the
+/// JSON summary; `settings` = optimizeSettingsFrom(params) (possibly adjusted by the caller).
+RunSummary runOptimization(const OptimizeSettings& settings, const Parameters& params,
+                           const RunOptions& options = {});
+
+/// "<stem>" of an input file: its name without the directory and without .nrrd/.nii.gz/... .
+std::string inputStem(const std::string& path);
+
+}  // namespace pssm

@@ -1,0 +1,92 @@
+#pragma once
+// Surface (sampling) entropy of one particle: the Parzen-window density of its neighbours with
+// an adaptive, per-particle kernel width sigma (dissertation §2.1.2; reference notes §4.2, §4.3,
+// §4.7). Pure Eigen; the optimizer gathers the neighbours. See docs/algorithms/entropy-terms.md.
+//
+//   E_i(x)  = log( eps + sum_j w_j k_j exp(-k_j^2 d_ij(x)^2 / (2 sigma_i^2)) )
+//   dE_i/dx = -( sum_j w_j k_j^3 exp(...) o_ij ) / ( sigma_i^2 (eps + A) ),   o_ij = grad_x (d_ij^2 / 2)
+//
+// with w_j the angular (or virtual-particle) weight, k_j the curvature scale of the pair and
+// sigma_i held fixed during the particle's update (the density "lags", dissertation eq. 2.5).
+// Minimising E_i over x spreads the particles: it is the particle's share of the negative
+// entropy. Euclidean distance by default; a geodesic distance plugs in through IntrashapeDistance.
+#include <limits>
+#include <vector>
+
+#include "pssm/Particles/Geometry.h"
+
+namespace pssm {
+
+/// One neighbour of a particle (a real particle of the same domain or a virtual one).
+template <unsigned D>
+struct SamplingNeighbor {
+  PointD<D> position = PointD<D>::Zero();
+  double weight = 1.0;  ///< angular weight in [0, 1] (virtual particles: their own weight)
+  double kappa = 1.0;   ///< curvature scale of the pair (1 = none)
+  int index = -1;       ///< particle index in its domain; -1 for a virtual particle
+};
+
+/// Distance between particles of one domain. o = grad_{x_i}(d^2/2) must satisfy |o| = d, which
+/// holds for the Euclidean distance (o = x_i - x_j) and for geodesic distances (o = d grad d).
+template <unsigned D>
+class IntrashapeDistance {
+public:
+  virtual ~IntrashapeDistance() = default;
+  virtual PointD<D> offset(const PointD<D>& xi, const SamplingNeighbor<D>& neighbor) const = 0;
+};
+
+struct SurfaceEntropyOptions {
+  double kernelDimension = 3;       ///< M in the Parzen likelihood (the ambient dimension)
+  double densityEpsilon = 1e-12;    ///< eps in E_i: keeps log finite for an isolated particle
+  double sigmaPrecision = 1e-6;     ///< Newton stops when |sigma_new / sigma - 1| <= this
+  int maxNewtonIterations = 30;
+  double minSigma = 1e-4;           ///< absolute floor on sigma (physical units)
+  double maxSigma = std::numeric_limits<double>::infinity();  ///< ceiling (max radius / 3)
+  double maxMoveFactor = 0.1;       ///< largest safe step = factor * sigma / mean kappa
+};
+
+template <unsigned D>
+class SurfaceEntropy {
+public:
+  using Point = PointD<D>;
+  using Neighbors = std::vector<SamplingNeighbor<D>>;
+
+  explicit SurfaceEntropy(SurfaceEntropyOptions options = {}, const IntrashapeDistance<D>* distance = nullptr)
+      : options_(options), distance_(distance) {}
+
+  const SurfaceEntropyOptions& options() const { return options_; }
+
+  /// o_ij (Euclidean: xi - xj, else the distance object's).
+  Point offset(const Point& xi, const SamplingNeighbor<D>& nb) const {
+    return distance_ ? distance_->offset(xi, nb) : Point(xi - nb.position);
+  }
+
+  /// Kernel width maximising the local Parzen likelihood
+  ///   L(s) = log(sum_j w_j exp(-k_j^2 d_j^2 / (2 s^2))) - M log s
+  /// by safeguarded Newton on B - M s^2 A = 0 (A = sum w e, B = sum w (k d)^2 e), from `sigma0`.
+  /// Returns sigma0 clamped when there is no neighbour with positive weight.
+  double estimateSigma(const Point& x, const Neighbors& neighbors, double sigma0) const;
+
+  struct Evaluation {
+    double energy = 0;
+    Point gradient = Point::Zero();
+    double maxStep = 0;  ///< largest step the term considers safe
+  };
+  /// Energy, gradient and safe step at x for a fixed sigma.
+  Evaluation evaluate(const Point& x, const Neighbors& neighbors, double sigma) const;
+  /// Energy only (trial positions of the step control).
+  double energy(const Point& x, const Neighbors& neighbors, double sigma) const;
+
+private:
+  SurfaceEntropyOptions options_;
+  const IntrashapeDistance<D>* distance_;
+};
+
+/// Curvature scale kappa(mc) = 1 + rho clamp((mc - lo)/(hi - lo), 0, 1) (notes §4.7; clamped so that
+/// kappa stays in [1, 1 + rho]); 1 when rho = 0 or hi <= lo.
+double curvatureScale(double mc, double rho, double lo, double hi);
+
+extern template class SurfaceEntropy<2>;
+extern template class SurfaceEntropy<3>;
+
+}  // namespace pssm

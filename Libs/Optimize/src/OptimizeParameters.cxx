@@ -1,0 +1,294 @@
+#include "pssm/Optimize/OptimizeParameters.h"
+#include <Eigen/Geometry>
+
+#include <filesystem>
+#include <numeric>
+
+namespace pssm {
+
+namespace {
+using T = ParamType;
+
+void addIoTags(ParameterTable& t) {
+  t.addIgnored("verbosity", T::Int, "Reference log level (0-3). Use the command-line --verbosity instead.");
+  t.add("domains_per_shape", T::Int, "1", "Domains (surfaces) per shape; <inputs> lists them shape-major.").range(1, 1000);
+  t.addNoDefault("number_of_particles", T::IntList,
+                 "Particles per domain, one number per domain of a shape (any count, not only powers of 2).")
+      .requiredTag()
+      .range(1, 1e7);
+  t.addNoDefault("inputs", T::PathList,
+                 "Distance transforms (zero level set = surface, physical coordinates), domains_per_shape per shape.")
+      .requiredTag()
+      .input();
+  t.addNoDefault("point_files", T::PathList,
+                 "Initial local particles, one file per domain: splitting is skipped (v5.2 semantics).")
+      .input();
+  t.add("transform_file", T::Path, "", "Initial Procrustes transforms (reference binary transform file).").input();
+  t.add("prefix_transform_file", T::Path, "",
+        "Prefix transforms (binary transform file), one per domain: world = Procrustes · prefix · local.")
+      .input();
+  t.add("output_dir", T::Path, "", "Output folder (relative to the parameter file; empty = its folder).");
+  t.add("output_transform_file", T::String, "transform",
+        "Name (in output_dir) of the binary Procrustes transform file written at the end.");
+  t.add("output_points_prefix", T::String, "",
+        "v1.4: when set, also write <prefix>.<i>.lpts and <prefix>.<i>.wpts (local/world) per domain.");
+  t.add("random_seed", T::Int, "1", "Seed of the split directions (std::mt19937_64).").atLeast(0);
+  t.addIgnored("mesh_based_attributes", T::Bool, "Normals/mesh features as correspondence attributes.");
+  t.addIgnored("use_xyz", T::BoolList, "Per domain: positions as attributes (with mesh_based_attributes).");
+  t.addIgnored("use_normals", T::BoolList, "Per domain: surface normals as attributes.");
+  t.addIgnored("attributes_per_domain", T::IntList, "Mesh feature count per domain.");
+  t.addIgnored("attribute_scales", T::DoubleList, "Scales of the attributes.");
+  t.addIgnored("mesh_files", T::PathList, "Meshes for mesh features.");
+  t.addIgnored("attribute_files", T::PathList, "Mesh feature files (.fea).");
+  t.addIgnored("attribute_grad_files", T::PathList, "Mesh feature gradients.");
+  t.addIgnored("fids", T::PathList, "Voxel-to-face index maps.");
+  t.addIgnored("distribution_plane_id", T::Int, "Distribution cutting plane index.");
+  t.addIgnored("distribution_cutting_plane", T::DoubleList, "One plane shared by all shapes (9 numbers).");
+  t.addIgnored("output_cutting_plane_file", T::String, "Cutting-plane output file.");
+  t.addIgnored("explanatory_variable", T::DoubleList, "Regression covariate (one per shape).");
+  t.addIgnored("timepts_per_subject", T::Int, "Mixed effects: time points per subject.");
+}
+
+void addScheduleTags(ParameterTable& t) {
+  t.add("processing_mode", T::Int, "3",
+        "Phases: >= 0 initialize; >= 1 or -1 adaptivity; >= 2 or -2 optimize (-1/-2: only that phase).")
+      .range(-2, 3);
+  t.add("adaptivity_mode", T::Int, "0",
+        "0: curvature-scaled entropy; 1: plain entropy (no curvature scaling); 3: same as 0 (constraints always "
+        "repel through virtual particles).")
+      .range(0, 3);
+  t.add("adaptivity_strength", T::Double, "0", "rho of the curvature scaling kappa = 1 + rho (mc - min)/(max - min).")
+      .atLeast(0);
+  t.add("pairwise_potential_type", T::Int, "0", "0: Gaussian Parzen kernel (the only one implemented).").range(0, 1);
+  t.addIgnored("optimizer_type", T::Int, "v5.2 optimizer choice; ParticleSSM always uses adaptive Gauss-Seidel.");
+  t.add("optimization_iterations", T::Int, "2000", "Iterations of the optimization phase.").atLeast(0);
+  t.add("optimization_iterations_completed", T::Int, "0",
+        "Iterations already done: the phase runs the remainder and the regularization decays over it.")
+      .atLeast(0);
+  t.add("iterations_per_split", T::Int, "1000", "Iterations after each split (and of the adaptivity phase).").atLeast(0);
+  t.add("init_criterion", T::Double, "1e-6",
+        "Initialization stops early when the relative energy change stays below this for more than 10 iterations.")
+      .atLeast(0);
+  t.add("opt_criterion", T::Double, "1e-6", "The same for the optimization phase.").atLeast(0);
+  t.add("use_shape_statistics_in_init", T::Bool, "0", "Ensemble entropy instead of the mean energy during splitting.");
+  t.add("procrustes_interval", T::Int, "3", "Generalized Procrustes every this many iterations (0 = never).").atLeast(0);
+  t.add("procrustes_scaling", T::Bool, "1", "Procrustes also removes scale (normalised to the geometric mean).");
+  t.add("procrustes_rotation_translation", T::Bool, "1", "v6: Procrustes removes rotation and translation.");
+  t.add("relative_weighting", T::Double, "1", "Weight of the correspondence term in the optimization phase.").atLeast(0);
+  t.add("initial_relative_weighting", T::Double, "0.05",
+        "Weight of the correspondence term during initialization and adaptivity.")
+      .atLeast(0);
+  t.add("starting_regularization", T::Double, "1000", "Regularization alpha at the first optimization iteration.")
+      .atLeast(1e-300);
+  t.add("ending_regularization", T::Double, "1", "Regularization alpha at the last optimization iteration (reached).")
+      .atLeast(1e-300);
+  t.add("recompute_regularization_interval", T::Int, "1", "alpha changes every this many iterations.").atLeast(1);
+  t.add("save_init_splits", T::Bool, "1", "Write the particles after every split into output_dir/split<k>_<n>pts/.");
+  t.add("checkpointing_interval", T::Int, "50", "Write a checkpoint every this many iterations (0 = never).").atLeast(0);
+  t.add("keep_checkpoints", T::Int, "0", "1: keep every checkpoint (checkpoint_<phase>_<iteration>.ckpt) too.").range(0, 1);
+  t.addIgnored("cotan_sigma_factor", T::Double, "Cotangent potential width factor.");
+  t.addIgnored("normal_angle", T::Double, "Bad-particle angle (degrees).");
+  t.addIgnored("report_bad_particles", T::Bool, "Report particles with flipped normals.");
+  t.addIgnored("log_energy", T::Bool, "The energy log CSV is always written.");
+  t.addIgnored("use_shape_statistics_after", T::Int, "v6 multiscale particle count.");
+  t.addIgnored("narrow_band", T::Double, "v6 narrow band; ParticleSSM samples the whole distance transform.");
+  t.add("domain_type", T::String, "image", "v6: domain kind; only 'image' (distance transforms) is implemented.");
+  t.addIgnored("visualizer_enable", T::Bool, "v6 visualizer.");
+  t.addIgnored("visualizer_wireframe", T::Bool, "v6 visualizer.");
+  t.addIgnored("visualizer_screenshot_directory", T::String, "v6 visualizer.");
+  t.addIgnored("write_transform_files", T::Bool, "v6: the transforms are always written.");
+  t.addIgnored("python_filename", T::String, "v6 embedded Python hook.");
+  t.addIgnored("geodesics_enabled", T::Bool, "v6 mesh geodesics.");
+  t.addIgnored("geodesics_cache_size_multiplier", T::Int, "v6 mesh geodesics.");
+  t.addIgnored("mesh_ffc_mode", T::Int, "v6 free-form constraints.");
+  t.addIgnored("num_ffcs_per_input", T::IntList, "v6 free-form constraints.");
+  t.addIgnored("ffcs", T::PathList, "v6 free-form constraints.");
+  t.addIgnored("norm_penalty_weighting", T::Double, "v1.4 normal penalty.");
+  t.addIgnored("initial_norm_penalty_weighting", T::Double, "v1.4 normal penalty.");
+  t.addIgnored("fixed_scales", T::DoubleList, "ShapeWorksShop fixed scales.");
+}
+
+void addConstraintTags(ParameterTable& t) {
+  t.addNoDefault("num_planes_per_input", T::IntList, "Cutting planes per input (one count per input).").atLeast(0);
+  t.addNoDefault("cutting_planes", T::DoubleList,
+                 "9 numbers per plane (points a b c); allowed side: ((b-a)x(c-a))·(x-a) >= 0.");
+  t.addNoDefault("spheres_per_domain", T::IntList, "Sphere constraints per input.").atLeast(0);
+  t.addNoDefault("sphere_radii", T::DoubleList, "One radius per sphere; negative: particles stay inside.");
+  t.addNoDefault("sphere_centers", T::DoubleList, "3 numbers per sphere.");
+  t.addNoDefault("fixed_landmarks", T::IntList, "Pairs 'domain particle' that never move.").atLeast(0);
+  t.addNoDefault("fixed_domains", T::IntList, "Domains whose particles never move (need point_files).").atLeast(0);
+}
+
+size_t listSize(const Parameters& p, const std::string& key) {
+  if (!p.has(key)) return 0;
+  const auto* s = p.table().find(key);
+  if (s->type == T::IntList) return p.getIntList(key).size();
+  if (s->type == T::DoubleList) return p.getDoubleList(key).size();
+  return p.getPathList(key).size();
+}
+
+long sumOf(const Parameters& p, const std::string& key) {
+  if (!p.has(key)) return 0;
+  auto v = p.getIntList(key);
+  return std::accumulate(v.begin(), v.end(), 0L);
+}
+
+void checkLists(const Parameters& p, std::vector<ParseIssue>& out) {
+  const size_t dps = size_t(p.getInt("domains_per_shape"));
+  const size_t nIn = listSize(p, "inputs");
+  if (p.has("number_of_particles") && listSize(p, "number_of_particles") != dps)
+    out.push_back(p.issue("number_of_particles", "<number_of_particles> has " +
+                                                     std::to_string(listSize(p, "number_of_particles")) +
+                                                     " entries but <domains_per_shape> is " + std::to_string(dps)));
+  if (nIn % dps != 0)
+    out.push_back(p.issue("inputs", "<inputs> has " + std::to_string(nIn) + " files, not a multiple of " +
+                                        "<domains_per_shape> " + std::to_string(dps)));
+  if (nIn / dps < 1) out.push_back(p.issue("inputs", "<inputs> names no shape"));
+  if (p.has("point_files") && listSize(p, "point_files") != nIn)
+    out.push_back(p.issue("point_files", "<point_files> has " + std::to_string(listSize(p, "point_files")) +
+                                             " files but <inputs> has " + std::to_string(nIn)));
+  if (p.given("num_planes_per_input") || p.given("cutting_planes")) {
+    if (listSize(p, "num_planes_per_input") != nIn)
+      out.push_back(p.issue("num_planes_per_input", "<num_planes_per_input> needs one count per input (" +
+                                                        std::to_string(nIn) + ")"));
+    else if (listSize(p, "cutting_planes") != size_t(9 * sumOf(p, "num_planes_per_input")))
+      out.push_back(p.issue("cutting_planes", "<cutting_planes> has " + std::to_string(listSize(p, "cutting_planes")) +
+                                                  " numbers; 9 per plane are needed (" +
+                                                  std::to_string(9 * sumOf(p, "num_planes_per_input")) + ")"));
+  }
+  if (p.given("spheres_per_domain") || p.given("sphere_radii") || p.given("sphere_centers")) {
+    const long n = sumOf(p, "spheres_per_domain");
+    if (listSize(p, "spheres_per_domain") != nIn)
+      out.push_back(p.issue("spheres_per_domain", "<spheres_per_domain> needs one count per input (" +
+                                                      std::to_string(nIn) + ")"));
+    else if (listSize(p, "sphere_radii") != size_t(n))
+      out.push_back(p.issue("sphere_radii", "<sphere_radii> has " + std::to_string(listSize(p, "sphere_radii")) +
+                                                " numbers; one per sphere is needed (" + std::to_string(n) + ")"));
+    else if (listSize(p, "sphere_centers") != size_t(3 * n))
+      out.push_back(p.issue("sphere_centers", "<sphere_centers> has " + std::to_string(listSize(p, "sphere_centers")) +
+                                                  " numbers; 3 per sphere are needed (" + std::to_string(3 * n) + ")"));
+    else
+      for (double r : p.getDoubleList("sphere_radii"))
+        if (r == 0.0) out.push_back(p.issue("sphere_radii", "<sphere_radii>: a radius of 0 has no inside or outside"));
+  }
+  if (p.has("fixed_landmarks")) {
+    auto v = p.getIntList("fixed_landmarks");
+    if (v.size() % 2) out.push_back(p.issue("fixed_landmarks", "<fixed_landmarks> needs pairs 'domain particle'"));
+    for (size_t i = 0; i + 1 < v.size(); i += 2)
+      if (size_t(v[i]) >= nIn)
+        out.push_back(p.issue("fixed_landmarks", "<fixed_landmarks>: domain " + std::to_string(v[i]) +
+                                                     " does not exist (" + std::to_string(nIn) + " inputs)"));
+  }
+  if (p.has("fixed_domains")) {
+    for (int d : p.getIntList("fixed_domains"))
+      if (size_t(d) >= nIn)
+        out.push_back(p.issue("fixed_domains", "<fixed_domains>: domain " + std::to_string(d) + " does not exist (" +
+                                                   std::to_string(nIn) + " inputs)"));
+    if (!p.has("point_files"))
+      out.push_back(p.issue("fixed_domains", "<fixed_domains> needs <point_files> (fixed particles must come from files)"));
+  }
+}
+
+void checkValues(const Parameters& p, std::vector<ParseIssue>& out) {
+  if (p.getInt("pairwise_potential_type") == 1)
+    out.push_back(p.issue("pairwise_potential_type",
+                          "<pairwise_potential_type> 1 (modified cotangent) is not implemented; use 0 (Gaussian)"));
+  if (p.getString("domain_type") != "image")
+    out.push_back(p.issue("domain_type", "<domain_type> '" + p.getString("domain_type") +
+                                             "' is not implemented; only 'image' (distance transforms) is"));
+  if (p.getInt("adaptivity_mode") == 2)
+    out.push_back(p.issue("adaptivity_mode", "<adaptivity_mode> 2 (qualifier) is not implemented; use 0, 1 or 3"));
+  if (p.getInt("optimization_iterations_completed") > p.getInt("optimization_iterations"))
+    out.push_back(p.issue("optimization_iterations_completed",
+                          "<optimization_iterations_completed> exceeds <optimization_iterations>"));
+}
+
+ParameterTable buildTable() {
+  ParameterTable t("optimize",
+                   "Correspondence optimization (pssm-initialize, pssm-optimize). The reference system's v5.2 tags "
+                   "and defaults; v6 and v1.4 tags are accepted with the same meaning.");
+  addIoTags(t);
+  addScheduleTags(t);
+  addConstraintTags(t);
+  t.addCheck(checkLists);
+  t.addCheck(checkValues);
+  return t;
+}
+
+Vector3 vec3(const std::vector<double>& v, size_t at) { return Vector3(v[at], v[at + 1], v[at + 2]); }
+}  // namespace
+
+const ParameterTable& optimizeParameterTable() {
+  static const ParameterTable table = buildTable();
+  return table;
+}
+
+OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
+  OptimizeSettings s;
+  s.parameterFile = p.file();
+  s.inputs = p.getPathList("inputs");
+  if (p.has("point_files")) s.pointFiles = p.getPathList("point_files");
+  s.domainsPerShape = p.getInt("domains_per_shape");
+  s.numberOfParticles = p.getIntList("number_of_particles");
+  s.transformFile = p.getPath("transform_file");
+  s.prefixTransformFile = p.getPath("prefix_transform_file");
+  s.outputDir = p.getPath("output_dir");
+  if (s.outputDir.empty()) s.outputDir = p.baseDir().empty() ? std::string(".") : p.baseDir();
+  s.outputTransformFile = p.getString("output_transform_file");
+  s.outputPointsPrefix = p.getString("output_points_prefix");
+  s.saveInitSplits = p.getBool("save_init_splits");
+  s.checkpointingInterval = p.getInt("checkpointing_interval");
+  s.keepCheckpoints = p.getInt("keep_checkpoints");
+  s.processingMode = p.getInt("processing_mode");
+  s.adaptivityMode = p.getInt("adaptivity_mode");
+  s.adaptivityStrength = p.getDouble("adaptivity_strength");
+  s.optimizationIterations = p.getInt("optimization_iterations");
+  s.optimizationIterationsCompleted = p.getInt("optimization_iterations_completed");
+  s.iterationsPerSplit = p.getInt("iterations_per_split");
+  s.initCriterion = p.getDouble("init_criterion");
+  s.optCriterion = p.getDouble("opt_criterion");
+  s.useShapeStatisticsInInit = p.getBool("use_shape_statistics_in_init");
+  s.procrustesInterval = p.getInt("procrustes_interval");
+  s.procrustesScaling = p.getBool("procrustes_scaling");
+  s.procrustesRotationTranslation = p.getBool("procrustes_rotation_translation");
+  s.relativeWeighting = p.getDouble("relative_weighting");
+  s.initialRelativeWeighting = p.getDouble("initial_relative_weighting");
+  s.startingRegularization = p.getDouble("starting_regularization");
+  s.endingRegularization = p.getDouble("ending_regularization");
+  s.recomputeRegularizationInterval = p.getInt("recompute_regularization_interval");
+  s.randomSeed = static_cast<unsigned long long>(p.getInt("random_seed"));
+
+  const size_t nIn = s.inputs.size();
+  s.planes.assign(nIn, {});
+  s.spheres.assign(nIn, {});
+  if (p.has("num_planes_per_input")) {
+    auto counts = p.getIntList("num_planes_per_input");
+    auto v = p.getDoubleList("cutting_planes");
+    size_t at = 0;
+    for (size_t d = 0; d < nIn; ++d)
+      for (int k = 0; k < counts[d]; ++k, at += 9) {
+        Vector3 a = vec3(v, at), b = vec3(v, at + 3), c = vec3(v, at + 6);
+        Vector3 n = (b - a).cross(c - a);
+        if (n.norm() == 0.0)
+          throw ParseError({p.issue("cutting_planes", "<cutting_planes>: plane " + std::to_string(at / 9) +
+                                                          " has collinear points")});
+        s.planes[d].push_back({a, n.normalized()});
+      }
+  }
+  if (p.has("spheres_per_domain")) {
+    auto counts = p.getIntList("spheres_per_domain");
+    auto r = p.getDoubleList("sphere_radii");
+    auto c = p.getDoubleList("sphere_centers");
+    size_t at = 0;
+    for (size_t d = 0; d < nIn; ++d)
+      for (int k = 0; k < counts[d]; ++k, ++at) s.spheres[d].push_back({vec3(c, 3 * at), r[at]});
+  }
+  if (p.has("fixed_landmarks")) {
+    auto v = p.getIntList("fixed_landmarks");
+    for (size_t i = 0; i + 1 < v.size(); i += 2) s.fixedLandmarks.emplace_back(v[i], v[i + 1]);
+  }
+  if (p.has("fixed_domains")) s.fixedDomains = p.getIntList("fixed_domains");
+  return s;
+}
+
+}  // namespace pssm

@@ -1,0 +1,303 @@
+#include "pssm/Optimize/Optimizer.h"
+
+#include <cmath>
+
+#include "pssm/Common/Exceptions.h"
+#include "pssm/Particles/Neighborhood.h"
+
+namespace pssm {
+
+template <unsigned D>
+Optimizer<D>::Optimizer(ParticleSystem<D>& system, OptimizerOptions options,
+                        typename FeatureShapeMatrix<D>::FeatureList features)
+    : system_(system), options_(options), features_(std::move(features)),
+      distances_(std::size_t(system.numDomains()), nullptr) {
+  options_.sampling.kernelDimension = double(D);
+  ensureStateSizes();
+}
+
+template <unsigned D>
+void Optimizer<D>::setIntrashapeDistance(int dom, const IntrashapeDistance<D>* distance) {
+  distances_.at(std::size_t(dom)) = distance;
+}
+
+template <unsigned D>
+void Optimizer<D>::ensureStateSizes() {
+  const std::size_t nd = std::size_t(system_.numDomains());
+  state_.sigma.resize(nd);
+  state_.timeStep.resize(nd);
+  state_.maxTime.resize(nd, 1e30);
+  state_.minTime.resize(nd, 1.0);
+  state_.curvatureLow.resize(nd, 0.0);
+  state_.curvatureHigh.resize(nd, 0.0);
+  for (std::size_t dom = 0; dom < nd; ++dom) {
+    const std::size_t n = std::size_t(system_.numParticles(system_.typeOf(int(dom))));
+    state_.sigma[dom].resize(n, 0.0);
+    state_.timeStep[dom].resize(n, 1.0);
+  }
+}
+
+template <unsigned D>
+double Optimizer<D>::maxRadius(int dom) const {
+  const auto& domain = system_.domain(dom);
+  return options_.maxRadiusFactor * (domain.upperBound() - domain.lowerBound()).maxCoeff();
+}
+
+template <unsigned D>
+double Optimizer<D>::alphaAt(const PhaseSettings& phase, int t) {
+  if (!phase.correspondence || !phase.correspondence->usesRegularization()) return 0.0;
+  return regularizationAt(t, phase.iterations, phase.regularizationInterval, phase.startRegularization,
+                          phase.endRegularization);
+}
+
+template <unsigned D>
+void Optimizer<D>::startPhase(const PhaseSettings& phase) {
+  ensureStateSizes();
+  const int nd = system_.numDomains();
+  for (int dom = 0; dom < nd; ++dom) {
+    std::fill(state_.timeStep[std::size_t(dom)].begin(), state_.timeStep[std::size_t(dom)].end(), 1.0);
+    state_.maxTime[std::size_t(dom)] = 1e30;
+    state_.minTime[std::size_t(dom)] = 1.0;
+    double lo = 0, hi = 0;
+    if (phase.curvatureStrength > 0) {
+      const int n = system_.numParticles(system_.typeOf(dom));
+      double sum = 0, sum2 = 0;
+      for (int i = 0; i < n; ++i) {
+        const double mc = system_.domain(dom).curvatureMagnitude(system_.localPosition(dom, i));
+        sum += mc;
+        sum2 += mc * mc;
+      }
+      const double mean = n ? sum / n : 0, var = n ? std::max(0.0, sum2 / n - mean * mean) : 0;
+      lo = mean - 2 * std::sqrt(var);
+      hi = mean + 2 * std::sqrt(var);
+    }
+    state_.curvatureLow[std::size_t(dom)] = lo;
+    state_.curvatureHigh[std::size_t(dom)] = hi;
+  }
+  state_.iteration = 0;
+  state_.havePreviousEnergy = false;
+  state_.saturation = 0;
+}
+
+template <unsigned D>
+void Optimizer<D>::beforeIteration(const PhaseSettings& phase, int t, IterationRecord& rec) {
+  if (phase.procrustesInterval > 0 && t % phase.procrustesInterval == 0) system_.alignProcrustes(phase.procrustes);
+  const int nd = system_.numDomains();
+  corrGradient_.resize(std::size_t(nd));
+  corrModel_.resize(std::size_t(nd));
+  rec.alpha = alphaAt(phase, t);
+  if (!phase.correspondence || phase.weight == 0.0 || system_.numShapes() < 2) {
+    for (int dom = 0; dom < nd; ++dom) {
+      const std::size_t n = std::size_t(system_.numParticles(system_.typeOf(dom)));
+      corrGradient_[std::size_t(dom)].assign(n, PointD<D>::Zero());
+      corrModel_[std::size_t(dom)].assign(n, MatrixD<D>::Zero());
+    }
+    rec.correspondenceEnergy = 0;
+    return;
+  }
+  features_.build(system_);
+  phase.correspondence->evaluate(features_.matrix(), rec.alpha > 0 ? rec.alpha : 1.0, eval_);
+  rec.correspondenceEnergy = eval_.energy;
+  const int rowsPer = features_.rowsPerParticle();
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int dom = 0; dom < nd; ++dom) {
+    const int s = system_.shapeOf(dom), d = system_.typeOf(dom), n = system_.numParticles(d);
+    auto& g = corrGradient_[std::size_t(dom)];
+    auto& h = corrModel_[std::size_t(dom)];
+    g.resize(std::size_t(n));
+    h.resize(std::size_t(n));
+    const double hs = eval_.curvature[s];
+    for (int i = 0; i < n; ++i) {
+      const Matrix& J = features_.jacobian(dom, i);
+      const int r = features_.rowOf(system_, d, i);
+      g[std::size_t(i)] = J.transpose() * eval_.gradient.col(s).segment(r, rowsPer);
+      h[std::size_t(i)] = hs * (J.transpose() * J);
+    }
+  }
+}
+
+template <unsigned D>
+void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& slot) {
+  using Point = PointD<D>;
+  const double factor = options_.timeStepFactor;
+  std::vector<Neighbor> found;
+  std::vector<SamplingNeighbor<D>> nbs;
+  std::vector<Point> virt;
+  for (int d = 0; d < system_.domainsPerShape(); ++d) {
+    const int dom = system_.domainIndex(shape, d);
+    if (system_.isDomainFixed(dom)) continue;
+    const auto& domain = system_.domain(dom);
+    const auto& constraints = domain.constraints();
+    const int n = system_.numParticles(d);
+    const double rMax = maxRadius(dom), spacing = domain.spacing();
+    SurfaceEntropyOptions so = options_.sampling;
+    so.maxSigma = rMax / options_.neighborhoodToSigma;
+    const SurfaceEntropy<D> entropy(so, distances_[std::size_t(dom)]);
+    const bool curv = phase.curvatureStrength > 0;
+    const double lo = state_.curvatureLow[std::size_t(dom)], hi = state_.curvatureHigh[std::size_t(dom)];
+    // per-particle caches for this sweep (updated when a particle moves)
+    std::vector<Point> normals(static_cast<std::size_t>(n));
+    std::vector<double> mc(std::size_t(n), 0.0);
+    for (int i = 0; i < n; ++i) {
+      const Point x = system_.localPosition(dom, i);
+      normals[std::size_t(i)] = domain.normal(x);
+      if (curv) mc[std::size_t(i)] = domain.curvatureMagnitude(x);
+    }
+    auto& sig = state_.sigma[std::size_t(dom)];
+    auto& ts = state_.timeStep[std::size_t(dom)];
+    const double maxTime = state_.maxTime[std::size_t(dom)], minTime = state_.minTime[std::size_t(dom)];
+    double timeSum = 0;
+    int timeCount = 0;
+    for (int i = 0; i < n; ++i) {
+      if (system_.isParticleFixed(dom, i)) continue;
+      const Point x = system_.localPosition(dom, i);
+      const Point ni = normals[std::size_t(i)];
+      const double kappaI = curv ? curvatureScale(mc[std::size_t(i)], phase.curvatureStrength, lo, hi) : 1.0;
+      double sigma0 = sig[std::size_t(i)] > 1e-6 ? sig[std::size_t(i)] : 5.0 * spacing / 3.0;
+      auto gather = [&](double radius) {
+        system_.neighbors(dom, i, radius, found);
+        nbs.clear();
+        for (const auto& f : found) {
+          SamplingNeighbor<D> nb;
+          nb.index = f.index;
+          nb.position = system_.localPosition(dom, f.index);
+          nb.weight = angularWeight<D>(ni, normals[std::size_t(f.index)], options_.flatCutoff);
+          nb.kappa = curv ? curvatureScale(0.5 * (mc[std::size_t(i)] + mc[std::size_t(f.index)]),
+                                           phase.curvatureStrength, lo, hi)
+                          : 1.0;
+          nbs.push_back(nb);
+        }
+        if (!constraints.empty()) {
+          constraints.virtualParticles(x, radius, virt);
+          for (const auto& v : virt) {
+            SamplingNeighbor<D> nb;
+            nb.position = v;
+            nb.weight = options_.virtualParticleWeight;
+            nb.kappa = kappaI;
+            nbs.push_back(nb);
+          }
+        }
+      };
+      auto hasWeight = [&]() {
+        for (const auto& nb : nbs)
+          if (nb.weight > 0) return true;
+        return false;
+      };
+      double radius = std::min(rMax, options_.neighborhoodToSigma * sigma0 / (curv ? kappaI / 1.3 : 1.0));
+      gather(radius);
+      while (!hasWeight() && radius < rMax) {
+        radius = std::min(rMax, 2 * radius);
+        gather(radius);
+      }
+      double sigma = hasWeight() ? entropy.estimateSigma(x, nbs, sigma0) : radius / options_.neighborhoodToSigma;
+      if (hasWeight() && options_.neighborhoodToSigma * sigma > 1.05 * radius && radius < rMax) {
+        radius = std::min(rMax, options_.neighborhoodToSigma * sigma);
+        gather(radius);
+        sigma = entropy.estimateSigma(x, nbs, sigma);
+      }
+      sig[std::size_t(i)] = sigma;
+      const auto ev = entropy.evaluate(x, nbs, sigma);
+      slot.energy += ev.energy;
+      const Point gc = corrGradient_[std::size_t(dom)][std::size_t(i)];
+      const MatrixD<D>& hc = corrModel_[std::size_t(dom)][std::size_t(i)];
+      Point g0 = ev.gradient + phase.weight * gc;
+      g0 -= g0.dot(ni) * ni;  // tangent plane
+      const double gnorm = g0.norm();
+      if (!(gnorm > 0) || !std::isfinite(gnorm)) continue;
+      double t = ts[std::size_t(i)];
+      if (t * gnorm > ev.maxStep) t /= std::pow(factor, std::ceil(std::log(t * gnorm / ev.maxStep) / std::log(factor)));
+      bool moved = false;
+      Point accepted = x;
+      for (int trial = 0; trial < options_.maxStepTrials; ++trial) {
+        const Point step = -t * g0;
+        const StepResult<D> res = domain.move(x, step);
+        if (res.status == StepStatus::Rejected) {
+          ++slot.rejected;
+          if (t > minTime) {
+            t /= factor;
+            continue;
+          }
+          break;
+        }
+        const Point delta = res.position - x;
+        const double e1 = entropy.energy(res.position, nbs, sigma) +
+                          phase.weight * (gc.dot(delta) + 0.5 * delta.dot(hc * delta));
+        if (e1 < ev.energy) {
+          accepted = res.position;
+          moved = true;
+          t = std::min(factor * t, maxTime);
+          break;
+        }
+        if (t > minTime) {
+          t /= factor;
+          continue;
+        }
+        accepted = res.position;  // accept anyway (reference behaviour at the minimum step)
+        moved = true;
+        break;
+      }
+      ts[std::size_t(i)] = t;
+      timeSum += t;
+      ++timeCount;
+      if (moved) {
+        slot.stepSum += (accepted - x).norm();
+        ++slot.moved;
+        system_.setLocalPosition(dom, i, accepted);
+        normals[std::size_t(i)] = domain.normal(accepted);
+        if (curv) mc[std::size_t(i)] = domain.curvatureMagnitude(accepted);
+      }
+    }
+    const double meanTime = std::max(1.0, timeCount ? timeSum / timeCount : 1.0);
+    state_.maxTime[std::size_t(dom)] = 1.2 * meanTime;
+    state_.minTime[std::size_t(dom)] = 0.9 * meanTime;
+  }
+}
+
+template <unsigned D>
+int Optimizer<D>::run(const PhaseSettings& phase, const Observer& observer) {
+  ensureStateSizes();
+  int done = 0;
+  const int N = system_.numShapes();
+  std::vector<ShapeSlot> slots(static_cast<std::size_t>(N));
+  while (state_.iteration < phase.iterations) {
+    const int t = state_.iteration;
+    IterationRecord rec;
+    rec.phase = phase.name;
+    rec.iteration = t;
+    beforeIteration(phase, t, rec);
+    std::fill(slots.begin(), slots.end(), ShapeSlot{});
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int s = 0; s < N; ++s) sweepShape(s, phase, slots[std::size_t(s)]);
+    long moved = 0;
+    double stepSum = 0;
+    for (const auto& sl : slots) {  // fixed-order reduction
+      rec.samplingEnergy += sl.energy;
+      stepSum += sl.stepSum;
+      moved += sl.moved;
+      rec.rejected += sl.rejected;
+    }
+    rec.meanStep = moved ? stepSum / double(moved) : 0.0;
+    rec.totalEnergy = rec.samplingEnergy + phase.weight * rec.correspondenceEnergy;
+    if (!std::isfinite(rec.totalEnergy)) throw NumericalError(phase.name + " iteration " + std::to_string(t) +
+                                                              ": the energy is not finite");
+    if (state_.havePreviousEnergy && phase.criterion > 0) {
+      const double rel = std::abs(rec.totalEnergy - state_.previousEnergy) /
+                         std::max(std::abs(state_.previousEnergy), 1e-300);
+      state_.saturation = rel < phase.criterion ? state_.saturation + 1 : 0;
+    }
+    state_.previousEnergy = rec.totalEnergy;
+    state_.havePreviousEnergy = true;
+    rec.converged = state_.saturation > 10;
+    ++state_.iteration;
+    ++done;
+    if (rec.converged) state_.iteration = phase.iterations;
+    const bool keepGoing = observer ? observer(rec) : true;
+    if (!keepGoing || rec.converged) break;
+  }
+  return done;
+}
+
+template class Optimizer<2>;
+template class Optimizer<3>;
+
+}  // namespace pssm

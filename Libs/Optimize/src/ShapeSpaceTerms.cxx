@@ -1,0 +1,125 @@
+#include "pssm/Optimize/ShapeSpaceTerms.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "pssm/Common/Exceptions.h"
+
+namespace pssm {
+
+namespace {
+constexpr Eigen::Index kBlock = 16;
+
+/// Eigen's own parallel products choose block sizes from the thread count; keep them serial.
+struct SerialEigen {
+  int saved;
+  SerialEigen() : saved(Eigen::nbThreads()) { Eigen::setNbThreads(1); }
+  ~SerialEigen() { Eigen::setNbThreads(saved); }
+};
+}  // namespace
+
+Matrix deterministicTransposeProduct(const Matrix& A, const Matrix& B) {
+  SerialEigen serial;
+  Matrix out(A.cols(), B.cols());
+  const Eigen::Index blocks = (B.cols() + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    const Eigen::Index c0 = b * kBlock, n = std::min(kBlock, B.cols() - c0);
+    out.middleCols(c0, n).noalias() = A.transpose() * B.middleCols(c0, n);
+  }
+  return out;
+}
+
+Matrix deterministicProduct(const Matrix& A, const Matrix& B) {
+  SerialEigen serial;
+  Matrix out(A.rows(), B.cols());
+  const Eigen::Index blocks = (B.cols() + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    const Eigen::Index c0 = b * kBlock, n = std::min(kBlock, B.cols() - c0);
+    out.middleCols(c0, n).noalias() = A * B.middleCols(c0, n);
+  }
+  return out;
+}
+
+void MeanShapeModel::residuals(const Matrix& Y, Matrix& R) {
+  const Vector mean = Y.rowwise().mean();
+  R = Y.colwise() - mean;
+}
+
+EnsembleEntropyTerm::EnsembleEntropyTerm(std::shared_ptr<ShapeModel> model) : model_(std::move(model)) {
+  if (!model_) throw InvalidArgument("EnsembleEntropyTerm: no shape model");
+}
+
+void EnsembleEntropyTerm::evaluate(const Matrix& Y, double alpha, ShapeSpaceEvaluation& out) {
+  if (!(alpha > 0)) throw InvalidArgument("ensemble entropy: the regularization must be > 0");
+  SerialEigen serial;  // the eigensolver's blocked updates must not depend on the thread count
+  const Eigen::Index N = Y.cols(), rows = Y.rows();
+  model_->residuals(Y, residual_);
+  const Matrix& R = residual_;
+  if (N < 2) {  // one shape: no ensemble statistics
+    out.energy = 0;
+    out.gradient = Matrix::Zero(rows, N);
+    out.curvature = Vector::Zero(N);
+    out.minEigenvalue = alpha;
+    return;
+  }
+  const double scale = 1.0 / double(N - 1);
+  double energy = 0;
+  if (N <= rows) {
+    // dual: K = R^T R/(N-1), gradient R (K + alpha I)^-1, curvature diag((K + alpha I)^-1)
+    Matrix K = deterministicTransposeProduct(R, R) * scale;
+    Eigen::SelfAdjointEigenSolver<Matrix> eig(K);
+    if (eig.info() != Eigen::Success) throw NumericalError("ensemble entropy: eigen-decomposition failed");
+    Vector lam = eig.eigenvalues().cwiseMax(0.0);
+    Vector inv = (lam.array() + alpha).inverse();
+    const Matrix& U = eig.eigenvectors();
+    Matrix P = deterministicProduct(U * inv.asDiagonal(), U.transpose());
+    out.gradient = deterministicProduct(R, P);
+    out.curvature = P.diagonal();
+    energy = (lam.array() + alpha).log().sum();
+    out.minEigenvalue = lam.minCoeff() + alpha;
+  } else {
+    // primal (few rows): C = R R^T/(N-1), gradient (C + alpha I)^-1 R
+    Matrix C = deterministicProduct(R, R.transpose()) * scale;
+    Eigen::SelfAdjointEigenSolver<Matrix> eig(C);
+    if (eig.info() != Eigen::Success) throw NumericalError("ensemble entropy: eigen-decomposition failed");
+    Vector lam = eig.eigenvalues().cwiseMax(0.0);
+    Vector inv = (lam.array() + alpha).inverse();
+    const Matrix& V = eig.eigenvectors();
+    Matrix Q = deterministicProduct(V * inv.asDiagonal(), V.transpose());
+    out.gradient = deterministicProduct(Q, R);
+    // diag of (K + alpha I)^-1 = (1 - diag(R^T Q R)/(N-1)) / alpha  (push-through identity)
+    Matrix QR = out.gradient;
+    out.curvature.resize(N);
+    for (Eigen::Index n = 0; n < N; ++n) out.curvature[n] = (1.0 - scale * R.col(n).dot(QR.col(n))) / alpha;
+    energy = (lam.array() + alpha).log().sum() + double(N - rows) * std::log(alpha);
+    out.minEigenvalue = (rows < N ? 0.0 : lam.minCoeff()) + alpha;
+  }
+  out.energy = 0.5 * double(N - 1) * energy;
+  if (!std::isfinite(out.energy) || !out.gradient.allFinite())
+    throw NumericalError("ensemble entropy: non-finite energy or gradient (alpha " + std::to_string(alpha) + ")");
+}
+
+MeanEnergyTerm::MeanEnergyTerm(std::shared_ptr<ShapeModel> model) : model_(std::move(model)) {
+  if (!model_) throw InvalidArgument("MeanEnergyTerm: no shape model");
+}
+
+void MeanEnergyTerm::evaluate(const Matrix& Y, double, ShapeSpaceEvaluation& out) {
+  model_->residuals(Y, residual_);
+  out.energy = 0.5 * residual_.squaredNorm();
+  out.gradient = residual_;
+  out.curvature = Vector::Ones(Y.cols());
+  out.minEigenvalue = 0;
+}
+
+double regularizationAt(int t, int T, int k, double start, double end) {
+  if (k < 1) k = 1;
+  const int lastBlock = k * ((T - 1) / k);
+  if (T <= 1 || lastBlock <= 0) return T <= 1 ? end : start;
+  const int block = k * (std::min(std::max(t, 0), T - 1) / k);
+  const double f = double(block) / double(lastBlock);
+  return start * std::pow(end / start, f);
+}
+
+}  // namespace pssm

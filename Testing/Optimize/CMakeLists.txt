@@ -1,0 +1,17 @@
+if(NOT TARGET pssmOptimize)
+  return()
+endif()
+pssm_add_gtest(NAME OptimizeUnitTests
+  SOURCES SurfaceEntropyTest.cxx ShapeSpaceTermsTest.cxx OptimizeParametersTest.cxx
+  LIBS ParticleSSM::Optimize
+  LABEL unit)
+
+add_library(pssmOptimizeTestSupport STATIC OptimizeTestSupport.cxx)
+target_link_libraries(pssmOptimizeTestSupport PUBLIC ParticleSSM::Optimize ParticleSSM::IO)
+pssm_link_itk(pssmOptimizeTestSupport)
+pssm_target_warnings(pssmOptimizeTestSupport)
+
+pssm_add_gtest(NAME OptimizeIntegrationTests
+  SOURCES OptimizeRunTest.cxx
+  LIBS pssmOptimizeTestSupport
+  LABEL integration)

@@ -1,0 +1,177 @@
+// End-to-end runs on small generated cohorts: constraints hold, outputs are complete,
+// byte-identical for any thread count, resume = uninterrupted run, any particle count works.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "OptimizeTestSupport.h"
+#include "pssm/Common/Threads.h"
+#include "pssm/IO/ParticleFile.h"
+#include "pssm/Optimize/OptimizeParameters.h"
+#include "pssm/Optimize/OptimizeRun.h"
+
+using namespace pssm;
+using namespace pssm::test;
+namespace fs = std::filesystem;
+
+namespace {
+// Four small ellipsoids (32^3 voxels of 1.0), radii varying along x.
+std::vector<std::string> makeEllipsoids(const std::string& dir, int n) {
+  std::vector<std::string> files;
+  for (int i = 0; i < n; ++i) {
+    const Vector3 r(8.0 + 1.0 * i, 7.0, 6.0 + 0.5 * (i % 2));
+    const std::string f = dir + "/ell" + std::to_string(i) + ".nrrd";
+    writeAnalyticDT<3>(f, 32, 1.0, [&](const PointD<3>& x) { return ellipsoidDistance(x, r); });
+    files.push_back(f);
+  }
+  return files;
+}
+
+std::string xmlFor(const std::vector<std::string>& inputs, const std::string& extra) {
+  std::string s = "<?xml version=\"1.0\" ?>\n<inputs>\n";
+  for (const auto& f : inputs) s += fs::path(f).filename().string() + "\n";
+  return s + "</inputs>\n<output_dir>out</output_dir>\n" + extra;
+}
+
+RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions options = {}) {
+  const std::string path = dir + "/params.xml";
+  std::ofstream(path) << xml;
+  const Parameters p = parseParameterFile(path, optimizeParameterTable());
+  options.showProgress = false;
+  return runOptimization(optimizeSettingsFrom(p), p, options);
+}
+
+const std::string kSmall =
+    "<number_of_particles>100</number_of_particles>\n<iterations_per_split>6</iterations_per_split>\n"
+    "<optimization_iterations>12</optimization_iterations>\n<starting_regularization>10</starting_regularization>\n"
+    "<ending_regularization>0.1</ending_regularization>\n<procrustes_interval>2</procrustes_interval>\n"
+    "<checkpointing_interval>5</checkpointing_interval>\n<save_init_splits>0</save_init_splits>\n";
+}  // namespace
+
+TEST(OptimizeRun, HundredParticlesOnTheSurfaceWithAllOutputs) {
+  const std::string dir = freshDirectory("hundred");
+  const auto inputs = makeEllipsoids(dir, 4);
+  const RunSummary s = runXml(dir, xmlFor(inputs, kSmall));
+  EXPECT_EQ(s.particles, std::vector<int>{100});
+  EXPECT_EQ(s.phases.size(), 8u);  // 7 split rounds (1->2->...->64->100) + optimize
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const std::string stem = dir + "/out/ell" + std::to_string(i) + "_";
+    const PointMatrix local = readParticles(stem + "local.particles");
+    ASSERT_EQ(local.rows(), 100);
+    const PointMatrix world = readParticles(stem + "world.particles");
+    EXPECT_EQ(world.rows(), 100);
+    const Vector3 r(8.0 + 1.0 * double(i), 7.0, 6.0 + 0.5 * double(i % 2));
+    for (Eigen::Index k = 0; k < local.rows(); ++k)
+      EXPECT_LT(std::abs(ellipsoidDistance(local.row(k).transpose(), r)), 0.05) << "particle " << k;
+  }
+  EXPECT_EQ(readTransformFile(dir + "/out/transform").size(), 4u);
+  const std::string log = readFileBytes(dir + "/out/energy.csv");
+  EXPECT_EQ(log.rfind("phase,iteration,sampling_energy,correspondence_energy,total_energy,alpha,mean_step,rejected", 0), 0u);
+  EXPECT_NE(log.find("\noptimize,11,"), std::string::npos);
+  const std::string json = readFileBytes(dir + "/out/optimize_summary.json");
+  EXPECT_NE(json.find("\"final_alpha\": 0.10000000000000001"), std::string::npos);  // alpha reaches its end
+  EXPECT_NE(json.find("\"number_of_particles\": \"100\""), std::string::npos);
+}
+
+TEST(OptimizeRun, ByteIdenticalForOneAndTwoThreads) {
+  const std::string dir = freshDirectory("threads");
+  const auto inputs = makeEllipsoids(dir, 4);
+  const std::string xml = xmlFor(inputs, kSmall);
+  setThreadCount(1);
+  runXml(dir, xml);
+  std::vector<std::string> one;
+  for (std::size_t i = 0; i < inputs.size(); ++i) one.push_back(readFileBytes(dir + "/out/ell" + std::to_string(i) + "_world.particles"));
+  const std::string log1 = readFileBytes(dir + "/out/energy.csv");
+  setThreadCount(2);
+  runXml(dir, xml);
+  setThreadCount(0);
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    EXPECT_EQ(one[i], readFileBytes(dir + "/out/ell" + std::to_string(i) + "_world.particles")) << i;
+  EXPECT_EQ(log1, readFileBytes(dir + "/out/energy.csv"));
+}
+
+TEST(OptimizeRun, ResumeEndsInTheSameFiles) {
+  const std::string dir = freshDirectory("resume");
+  const auto inputs = makeEllipsoids(dir, 4);
+  const std::string xml = xmlFor(inputs, kSmall);
+  runXml(dir, xml);
+  std::vector<std::string> ref;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    ref.push_back(readFileBytes(dir + "/out/ell" + std::to_string(i) + "_local.particles"));
+    ref.push_back(readFileBytes(dir + "/out/ell" + std::to_string(i) + "_world.particles"));
+  }
+  const std::string refLog = readFileBytes(dir + "/out/energy.csv");
+  const std::string refT = readFileBytes(dir + "/out/transform");
+  for (long stopAt : {20L, 45L, 50L}) {  // inside a split round, inside the optimization, at its boundary
+    fs::remove_all(dir + "/out");
+    RunOptions interrupted;
+    interrupted.stopAfterIterations = stopAt;
+    EXPECT_TRUE(runXml(dir, xml, interrupted).interrupted);
+    EXPECT_FALSE(fs::exists(dir + "/out/ell0_world.particles"));
+    RunOptions resume;
+    resume.resume = true;
+    runXml(dir, xml, resume);
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      EXPECT_EQ(ref[2 * i], readFileBytes(dir + "/out/ell" + std::to_string(i) + "_local.particles")) << stopAt;
+      EXPECT_EQ(ref[2 * i + 1], readFileBytes(dir + "/out/ell" + std::to_string(i) + "_world.particles")) << stopAt;
+    }
+    EXPECT_EQ(refLog, readFileBytes(dir + "/out/energy.csv")) << stopAt;
+    EXPECT_EQ(refT, readFileBytes(dir + "/out/transform")) << stopAt;
+  }
+}
+
+TEST(OptimizeRun, CuttingPlaneAndSphereKeepEveryParticleOnTheAllowedSide) {
+  const std::string dir = freshDirectory("constraints");
+  std::vector<std::string> inputs;
+  for (int i = 0; i < 3; ++i) {
+    const double r = 9.0 + i;
+    inputs.push_back(dir + "/sph" + std::to_string(i) + ".nrrd");
+    writeAnalyticDT<3>(inputs.back(), 32, 1.0, [&](const PointD<3>& x) { return x.norm() - r; });
+  }
+  // plane z >= 2 (points (0,0,2), (1,0,2), (0,1,2): normal +z); sphere of radius 4 around (0,0,r): keep outside
+  std::string extra = kSmall + "<num_planes_per_input>1 1 1</num_planes_per_input>\n<cutting_planes>\n";
+  for (int i = 0; i < 3; ++i) extra += "0 0 2 1 0 2 0 1 2\n";
+  extra += "</cutting_planes>\n<spheres_per_domain>1 1 1</spheres_per_domain>\n<sphere_radii>4 4 4</sphere_radii>\n"
+           "<sphere_centers>0 0 9 0 0 10 0 0 11</sphere_centers>\n";
+  runXml(dir, xmlFor(inputs, extra));
+  for (int i = 0; i < 3; ++i) {
+    const PointMatrix p = readParticles(dir + "/out/sph" + std::to_string(i) + "_local.particles");
+    ASSERT_EQ(p.rows(), 100);
+    int wrong = 0;
+    double minPlane = 1e9, minSphere = 1e9;
+    for (Eigen::Index k = 0; k < p.rows(); ++k) {
+      const Vector3 x = p.row(k).transpose();
+      minPlane = std::min(minPlane, x.z() - 2.0);
+      minSphere = std::min(minSphere, (x - Vector3(0, 0, 9.0 + i)).norm() - 4.0);
+      wrong += (x.z() < 2.0) || ((x - Vector3(0, 0, 9.0 + i)).norm() < 4.0);
+    }
+    EXPECT_EQ(wrong, 0) << "shape " << i << " min plane distance " << minPlane << " min sphere distance " << minSphere;
+    EXPECT_GT(minPlane, 0.0);
+    EXPECT_GT(minSphere, 0.0);
+  }
+}
+
+TEST(OptimizeRun, InitializeOnlyAndPointFilesRestart) {
+  const std::string dir = freshDirectory("init");
+  const auto inputs = makeEllipsoids(dir, 3);
+  const std::string path = dir + "/params.xml";
+  std::ofstream(path) << xmlFor(inputs, kSmall);
+  const Parameters p = parseParameterFile(path, optimizeParameterTable());
+  RunOptions o;
+  o.initializeOnly = true;
+  o.showProgress = false;
+  const RunSummary s = runOptimization(optimizeSettingsFrom(p), p, o);
+  EXPECT_EQ(s.phases.size(), 7u);
+  EXPECT_TRUE(fs::exists(dir + "/out/initialize_summary.json"));
+  // optimize only (processing_mode -2) from those points
+  std::string extra = kSmall + "<processing_mode>-2</processing_mode>\n<point_files>\n";
+  for (int i = 0; i < 3; ++i) extra += "out/ell" + std::to_string(i) + "_local.particles\n";
+  extra += "</point_files>\n";
+  std::string xml = xmlFor(inputs, extra);
+  xml.replace(xml.find("<output_dir>out"), 15, "<output_dir>out2");
+  const RunSummary s2 = runXml(dir, xml);
+  ASSERT_EQ(s2.phases.size(), 1u);
+  EXPECT_EQ(s2.phases[0].name, "optimize");
+  EXPECT_EQ(readParticles(dir + "/out2/ell0_local.particles").rows(), 100);
+}

@@ -1,0 +1,123 @@
+#include "OptimizeTestSupport.h"
+
+#include <Eigen/Eigenvalues>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <itkBinaryThresholdImageFilter.h>
+#include <itkDiscreteGaussianImageFilter.h>
+#include <itkLinearInterpolateImageFunction.h>
+#include <itkSignedMaurerDistanceMapImageFilter.h>
+
+#include "pssm/IO/ImageIO.h"
+#include "pssm/IO/ParticleFile.h"
+
+namespace fs = std::filesystem;
+
+namespace pssm::test {
+
+template <unsigned D>
+void writeAnalyticDT(const std::string& path, int size, double spacing, const std::function<double(const PointD<D>&)>& f) {
+  using Image = FloatImage<D>;
+  auto img = Image::New();
+  typename Image::SizeType sz;
+  typename Image::SpacingType sp;
+  typename Image::PointType origin;
+  for (unsigned k = 0; k < D; ++k) {
+    sz[k] = std::size_t(size);
+    sp[k] = spacing;
+    origin[k] = -0.5 * (size - 1) * spacing;
+  }
+  img->SetRegions(sz);
+  img->SetSpacing(sp);
+  img->SetOrigin(origin);
+  img->Allocate();
+  float* buf = img->GetBufferPointer();
+  std::size_t idx = 0;
+  const std::size_t total = img->GetLargestPossibleRegion().GetNumberOfPixels();
+  for (; idx < total; ++idx) {
+    std::size_t rest = idx;
+    PointD<D> x;
+    for (unsigned k = 0; k < D; ++k) {
+      x[k] = origin[k] + spacing * double(rest % std::size_t(size));
+      rest /= std::size_t(size);
+    }
+    buf[idx] = float(f(x));
+  }
+  writeImage<D>(path, img.GetPointer());
+}
+template void writeAnalyticDT<2>(const std::string&, int, double, const std::function<double(const PointD<2>&)>&);
+template void writeAnalyticDT<3>(const std::string&, int, double, const std::function<double(const PointD<3>&)>&);
+
+double ellipsoidDistance(const Vector3& x, const Vector3& r) {
+  const Vector3 q = x.cwiseQuotient(r);
+  const double n = q.norm();
+  if (n < 1e-12) return -r.minCoeff();
+  const Vector3 g = q.cwiseQuotient(r) / n;  // gradient of |x/r|
+  return (n - 1.0) / g.norm();
+}
+
+void distanceFromSegmentation(const std::string& segmentation, const std::string& out, double variance) {
+  using Image = FloatImage3;
+  auto seg = readImage<3>(segmentation);
+  auto bin = itk::BinaryThresholdImageFilter<Image, Image>::New();
+  bin->SetInput(seg);
+  bin->SetLowerThreshold(0.5f);
+  bin->SetUpperThreshold(1e30f);
+  bin->SetInsideValue(1.0f);
+  bin->SetOutsideValue(0.0f);
+  auto dist = itk::SignedMaurerDistanceMapImageFilter<Image, Image>::New();
+  dist->SetInput(bin->GetOutput());
+  dist->SetInsideIsPositive(false);
+  dist->SetSquaredDistance(false);
+  dist->SetUseImageSpacing(true);
+  dist->SetBackgroundValue(0.0f);
+  auto blur = itk::DiscreteGaussianImageFilter<Image, Image>::New();
+  blur->SetInput(dist->GetOutput());
+  blur->SetVariance(variance);
+  blur->SetUseImageSpacing(false);
+  blur->Update();
+  writeImage<3>(out, blur->GetOutput());
+}
+
+std::vector<double> sampleImageLinear(const std::string& image, const PointMatrix& points) {
+  auto img = readImage<3>(image);
+  auto interp = itk::LinearInterpolateImageFunction<FloatImage3, double>::New();
+  interp->SetInputImage(img);
+  std::vector<double> out;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    itk::Point<double, 3> p;
+    for (int k = 0; k < 3; ++k) p[k] = points(i, k);
+    out.push_back(interp->Evaluate(p));
+  }
+  return out;
+}
+
+Vector pcaEigenvalues(const std::vector<std::string>& files, int dim) {
+  std::vector<PointMatrix> shapes = readParticleSet(files, dim);
+  const Eigen::Index rows = shapes[0].size();
+  Matrix Y(rows, Eigen::Index(shapes.size()));
+  for (std::size_t s = 0; s < shapes.size(); ++s)
+    Y.col(Eigen::Index(s)) = Eigen::Map<const Vector>(shapes[s].data(), rows);  // row-major: x y z per particle
+  const Matrix R = Y.colwise() - Y.rowwise().mean();
+  const Matrix K = R.transpose() * R / double(shapes.size() - 1);
+  Eigen::SelfAdjointEigenSolver<Matrix> eig(K);
+  return eig.eigenvalues().reverse().cwiseMax(0.0);
+}
+
+std::string readFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string freshDirectory(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("pssm-optimize-test-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+}  // namespace pssm::test

@@ -1,0 +1,36 @@
+#pragma once
+// Test inputs for the optimizer: analytic distance transforms written as NRRD, the reference
+// sphere DTs made from its binary segmentations, and measurements on particle files.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pssm/Common/Types.h"
+#include "pssm/Particles/Geometry.h"
+
+namespace pssm::test {
+
+/// Write f (a signed distance: < 0 inside) sampled on a grid of `size` voxels, isotropic
+/// `spacing`, centred at the origin, as a float image.
+template <unsigned D>
+void writeAnalyticDT(const std::string& path, int size, double spacing, const std::function<double(const PointD<D>&)>& f);
+
+/// Signed distance of an axis-aligned ellipsoid (radii r), exact on the surface and scaled so
+/// that |grad| = 1 there: (|x/r| - 1) / |grad of |x/r|| (a first-order distance).
+double ellipsoidDistance(const Vector3& x, const Vector3& r);
+
+/// The reference test's DT: binary segmentation -> signed Maurer distance (physical units,
+/// inside negative) -> Gaussian blur (variance in voxels^2).
+void distanceFromSegmentation(const std::string& segmentation, const std::string& out, double variance = 1.0);
+
+/// Trilinear interpolation of a 3D image at physical points (independent of the domain's spline).
+std::vector<double> sampleImageLinear(const std::string& image, const PointMatrix& points);
+
+/// Eigenvalues (descending) of the covariance (1/(N-1)) of shape vectors (one file per shape).
+Vector pcaEigenvalues(const std::vector<std::string>& particleFiles, int dim = 3);
+
+std::string readFileBytes(const std::string& path);
+/// A fresh empty directory under the system temp folder.
+std::string freshDirectory(const std::string& name);
+
+}  // namespace pssm::test

@@ -17,3 +17,20 @@ if(CGAL_FOUND)
   target_link_libraries(pssmMeshCgalExact PUBLIC ParticleSSM::Mesh PRIVATE CGAL::CGAL)
   target_compile_options(pssmMeshCgalExact PRIVATE -w)
 endif()
+if(CGAL_FOUND)
+  pssm_add_gtest(NAME pssmMeshCgalTests
+    SOURCES MeshCgalTest.cxx
+    LIBS ParticleSSM::Mesh ParticleSSM::IO pssmMeshTestShapes pssmMeshCgalExact
+    LABEL integration)
+  # Done-when accuracy on the ~40k icosphere and the femur (CGAL exact takes minutes): slow.
+  pssm_add_gtest(NAME pssmMeshSlowTests
+    SOURCES MeshSlowTest.cxx
+    LIBS ParticleSSM::Mesh ParticleSSM::IO pssmMeshTestShapes pssmMeshCgalExact
+    LABEL slow)
+endif()
+
+# pssm-geodesics command line (exit codes, CSV format, VTK arrays).
+pssm_add_gtest(NAME pssmGeodesicsToolTests
+  SOURCES GeodesicsToolTest.cxx
+  LIBS ParticleSSM::Mesh ParticleSSM::IO pssmMeshTestShapes
+  LABEL integration)

@@ -235,4 +235,15 @@ TEST(Reconstruction, ExplainsWhyThereAreNoSurfaces) {
   AnalysisResults bad = reporttest::syntheticEllipsoidResults(6, 60, false);
   bad.meshFiles = {"only-one.vtk"};
   EXPECT_THROW(reconstructSurfaces(bad, {}), InvalidArgument);
+  // Meshes in another frame than the particles (e.g. groomed meshes with world particles).
+  const fs::path dir = fs::path(PSSM_BINARY_DIR) / "Testing" / "AnalyzeReport" / "reconstruction-frame";
+  fs::create_directories(dir);
+  TriangleMesh far = ellipsoid(3);
+  far.V.col(0).array() += 100.0;
+  writeMesh((dir / "far.vtk").string(), far);
+  AnalysisResults moved = reporttest::syntheticEllipsoidResults(6, 60, false);
+  moved.meshFiles.assign(6, (dir / "far.vtk").string());
+  const ReconstructedSurfaces sm = reconstructSurfaces(moved, {});
+  EXPECT_FALSE(sm.available);
+  EXPECT_NE(sm.note.find("different coordinate frames"), std::string::npos) << sm.note;
 }

@@ -130,6 +130,25 @@ public:
   }
 };
 
+/// Median over `points` of the distance to the nearest vertex of `m`.
+double medianDistanceToVertices(const PointMatrix& points, const TriangleMesh& m) {
+  std::vector<double> d(size_t(points.rows()));
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    d[size_t(i)] = (m.V.rowwise() - points.row(i)).rowwise().squaredNorm().minCoeff();
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d.empty() ? 0.0 : std::sqrt(d[d.size() / 2]);
+}
+
+double medianEdgeLength(const TriangleMesh& m) {
+  std::vector<double> e;
+  e.reserve(size_t(m.numFaces()));
+  for (int f = 0; f < m.numFaces(); ++f) e.push_back((m.V.row(m.F(f, 0)) - m.V.row(m.F(f, 1))).norm());
+  if (e.empty()) return 0.0;
+  std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
+  return e[e.size() / 2];
+}
+
 /// Largest |r_j - r_k| / (R * angle_jk) over each particle and its angular nearest neighbour
 /// (r: distance to the centroid, R: mean r).
 double radialSlope(const PointMatrix& p) {
@@ -239,6 +258,21 @@ SurfaceReconstructor::SurfaceReconstructor(const AnalysisResults& r, const Recon
     I.templateSubject = s;
     const std::string name = size_t(s) < r.subjectNames.size() ? r.subjectNames[s] : std::to_string(s);
     I.note = "template: mesh of subject " + name + (opt.templateSubject >= 0 ? " (chosen)" : " (closest to the mean)");
+    for (int d = 0; d < domains; ++d) {  // the particles must lie on their mesh (same coordinate frame)
+      const double off = medianDistanceToVertices(warper.domains[d].source, warper.domains[d].surface);
+      const double tol = 2.0 * std::max(medianNearestNeighbourDistance(warper.domains[d].source),
+                                        medianEdgeLength(warper.domains[d].surface));
+      if (off > tol) {
+        std::ostringstream msg;
+        msg << "the particles of subject " << name << " lie a median " << off << " away from its mesh "
+            << r.meshFiles[size_t(s) * domains + d] << " (tolerance " << tol
+            << "): mesh and particles are in different coordinate frames (world particles with groomed "
+               "meshes?): no surfaces";
+        I.note = msg.str();
+        warper.domains.clear();
+        return;
+      }
+    }
   } else {
     const TriangleMesh sphere = icosphereMesh(opt.sphereSubdivisions);
     for (int d = 0; d < domains; ++d) {

@@ -17,12 +17,14 @@ int main(int argc, char** argv) {
                   "CSV/JSON tables and an HTML report");
   const ParameterTable& table = analyzeParameterTable();
   tool.addTable(table);
-  tool.addParameterFile(true);
+  tool.addParameterFile(false);  // optional only so that --param-docs runs without one
   std::optional<std::string> outputDir;
   bool noReport = false;
   tool.app().add_option("-o,--output-dir", outputDir, "Output directory (overrides <output_dir>)");
   tool.app().add_flag("--no-report", noReport, "Write the tables only (overrides <report>)");
   return tool.main(argc, argv, [&]() -> int {
+    if (tool.parameterFile().empty())
+      throw InvalidArgument("no analysis file given: pssm-analyze ANALYSIS.xml [--output-dir DIR]");
     Parameters params = parseParameterFile(tool.parameterFile(), table);
     if (outputDir) {
       try {

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -175,4 +176,30 @@ TEST_F(AnalyzeCli, BadInputExitsTwoWithAClearMessage) {
   expectError(writeXml({files[0], files[0], files[0]}), "zero variance");
   // Missing file.
   expectError(writeXml({files[0], files[1], (dir_ / "missing.particles").string()}), "missing.particles");
+}
+
+TEST_F(AnalyzeCli, ByteIdenticalWhateverTheThreadCountAndMultiDomain) {
+  // 6 files as 3 shapes of 2 domains each; groups need >= 2 members, so no groups here.
+  auto files = pssm::test::ellipsoidParticleFiles();
+  files.resize(8);
+  const fs::path xml = writeXml(files, "<domains_per_shape>2</domains_per_shape>\n<specificity_samples>100"
+                                       "</specificity_samples>\n<parallel_analysis_permutations>20"
+                                       "</parallel_analysis_permutations>\n");
+  ASSERT_EQ(run(xml.string() + " --no-report --threads 1 --output-dir " + (dir_ / "t1").string()).code, 0);
+  const ToolRun r2 = run(xml.string() + " --no-report --threads 2 --output-dir " + (dir_ / "t2").string());
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  int compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir_ / "t1")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), dir_ / "t1");
+    EXPECT_EQ(slurp(e.path()), slurp(dir_ / "t2" / rel)) << rel;
+    ++compared;
+  }
+  EXPECT_GT(compared, 10);
+  EXPECT_TRUE(fs::exists(dir_ / "t1" / "mean_shape_domain0.particles"));
+  EXPECT_TRUE(fs::exists(dir_ / "t1" / "mean_shape_domain1.particles"));
+  EXPECT_NE(slurp(dir_ / "t1" / "analysis.json").find("\"particles_per_domain\":[128,128]"), std::string::npos);
+  // 4 shapes -> 3 rows.
+  const std::string csv = slurp(dir_ / "t1" / "evaluation_standard.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
 }

@@ -6,6 +6,7 @@
 // Sizes are icosphere frequencies (10 n^2 + 2 vertices). Times are wall-clock, one thread for
 // the single-source runs; the table is timed with 1 thread and with all threads.
 #include <omp.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -40,11 +42,25 @@ double seconds(const std::function<void()>& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double medianTime(int runs, const std::function<void()>& f) {
+double threadCpu() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+// Median wall time of `runs` runs after a warm-up; `cpu` receives the median thread CPU time
+// (what the single-threaded solve used of a core, less sensitive to a loaded machine).
+double medianTime(int runs, const std::function<void()>& f, double* cpu = nullptr) {
   f();  // warm-up
-  std::vector<double> t;
-  for (int i = 0; i < runs; ++i) t.push_back(seconds(f));
+  std::vector<double> t, c;
+  for (int i = 0; i < runs; ++i) {
+    const double c0 = threadCpu();
+    t.push_back(seconds(f));
+    c.push_back(threadCpu() - c0);
+  }
   std::sort(t.begin(), t.end());
+  std::sort(c.begin(), c.end());
+  if (cpu) *cpu = c[c.size() / 2];
   return t[t.size() / 2];
 }
 
@@ -63,8 +79,8 @@ void singleSource(const std::vector<int>& sizes, int cgalMax) {
   std::printf("\n### Single source, full mesh (unit icosphere, source at vertex 0, one thread)\n\n");
   std::printf("Error: mean relative error vs the great-circle distance over vertices beyond 2 h (cut locus > 0.95 pi "
               "excluded); vs exact: the same against CGAL's exact polyhedral distance.\n\n");
-  std::printf("| vertices | setup | method | time | Mvertices/s | mean err (analytic) | max err | mean err (vs CGAL exact) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| vertices | setup | method | wall time | CPU time | Mvertices/s (CPU) | mean err (analytic) | max err | mean err (vs CGAL exact) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   omp_set_num_threads(1);
   for (int n : sizes) {
     const TriangleMesh m = testing::icosphere(n);
@@ -77,26 +93,28 @@ void singleSource(const std::vector<int>& sizes, int cgalMax) {
     std::vector<double> exact;
     double tExact = 0;
     if (nv <= cgalMax) tExact = seconds([&] { exact = testing::cgalExactDistances(m, 0); });
-    auto row = [&](const char* name, double t, const std::vector<double>& d, const char* setupText) {
+    auto row = [&](const char* name, double t, double cpu, const std::vector<double>& d, const char* setupText) {
       const ErrorStats e = relativeError(d, ref, 2 * h, 0.95 * kPi);
       std::string vsExact = exact.empty() ? "not run" : pct(relativeError(d, exact, 2 * h, 1e300).mean);
-      std::printf("| %d | %s | %s | %s | %.2f | %s | %s | %s |\n", nv, setupText, name, ms(t).c_str(), nv / t / 1e6,
-                  pct(e.mean).c_str(), pct(e.max).c_str(), vsExact.c_str());
+      std::printf("| %d | %s | %s | %s | %s | %.2f | %s | %s | %s |\n", nv, setupText, name, ms(t).c_str(),
+                  ms(cpu).c_str(), nv / cpu / 1e6, pct(e.mean).c_str(), pct(e.max).c_str(), vsExact.c_str());
     };
     const std::string setupText = ms(setup);
     for (LocalUpdate u : {LocalUpdate::Planar, LocalUpdate::VirtualSource}) {
       FimOptions o;
       o.update = u;
       std::vector<double> d;
-      const double t = medianTime(5, [&] { d = fim.solve(GeodesicSources::vertex(0), o); });
-      row(u == LocalUpdate::Planar ? "MeshFIM planar" : "MeshFIM virtual source", t, d, setupText.c_str());
+      double cpu = 0;
+      const double t = medianTime(5, [&] { d = fim.solve(GeodesicSources::vertex(0), o); }, &cpu);
+      row(u == LocalUpdate::Planar ? "MeshFIM planar" : "MeshFIM virtual source", t, cpu, d, setupText.c_str());
     }
     const MeshTopology topo(m);
     std::vector<double> dj;
-    const double tDij = medianTime(3, [&] { dj = edgeGraphDistance(topo, {0}); });
-    row("Dijkstra (edge graph)", tDij, dj, "-");
-    if (!exact.empty()) row("CGAL exact (ICH)", tExact, exact, "-");
-    else std::printf("| %d | - | CGAL exact (ICH) | not run (> %d vertices; ~n^1.8) | | | | |\n", nv, cgalMax);
+    double cDij = 0;
+    const double tDij = medianTime(3, [&] { dj = edgeGraphDistance(topo, {0}); }, &cDij);
+    row("Dijkstra (edge graph)", tDij, cDij, dj, "-");
+    if (!exact.empty()) row("CGAL exact (ICH)", tExact, tExact, exact, "-");
+    else std::printf("| %d | - | CGAL exact (ICH) | not run (> %d vertices; time grows ~n^1.8) | | | | | |\n", nv, cgalMax);
     delete fimp;
     std::fflush(stdout);
   }
@@ -167,15 +185,17 @@ void table(int n, double dmaxInH) {
   const double h = fim.meanEdgeLength();
   const double dmax = dmaxInH * h;
   std::printf("\n### Geodesic table (icosphere n=%d, %d vertices, d_max = %.0f h)\n\n", n, m.numVertices(), dmaxInH);
-  std::printf("| threads | build time | sources/s | stored pairs | pairs/vertex (lower triangle) | bytes/pair | total MB |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf("| threads | build wall time | CPU time (all threads) | sources/s (wall) | stored pairs | pairs/vertex (lower triangle) | bytes/pair | total MB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   const int hw = omp_get_num_procs();
   for (int threads : {1, hw}) {
-    if (threads == 1 && hw == 1) continue;
+    if (threads == hw && hw == 1) continue;
     omp_set_num_threads(threads);
     GeodesicTable t;
+    const std::clock_t c0 = std::clock();
     const double time = seconds([&] { t = GeodesicTable::build(fim, dmax); });
-    std::printf("| %d | %.2f s | %.0f | %zu | %.1f | %.3f | %.1f |\n", threads, time, m.numVertices() / time,
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    std::printf("| %d | %.2f s | %.2f s | %.0f | %zu | %.1f | %.3f | %.1f |\n", threads, time, cpu, m.numVertices() / time,
                 t.numStoredPairs(), double(t.numStoredPairs()) / m.numVertices(), t.bytesPerPair(),
                 t.memoryBytes() / 1e6);
     std::fflush(stdout);
@@ -193,8 +213,9 @@ void interpolation(int n, double dmaxInH, int nx, int perX) {
   const GeodesicTable tp = GeodesicTable::build(fim, dmaxInH * h, planar);
   const SurfaceDistance sd(m, t), sdp(m, tp);
   uint64_t rng = 12345;
-  const double edges[] = {0, 1, 2, 4, 6, 8, 9.5};
-  const int nb = 6;
+  const double edges[] = {0, 1, 2, 4, 6, 8};
+  const int nb = 5;
+  int missing = 0;
   std::vector<double> sum[4];
   for (auto& s : sum) s.assign(nb, 0.0);
   std::vector<int> count(nb, 0);
@@ -215,7 +236,7 @@ void interpolation(int n, double dmaxInH, int nx, int perX) {
     const Eigen::Vector3d px = surfacePosition(m, x);
     std::vector<int> near;
     for (int f = 0; f < m.numFaces(); ++f)
-      if ((centroid[f] - px).norm() < 9.0 * h) near.push_back(f);
+      if ((centroid[f] - px).norm() < 8.5 * h) near.push_back(f);
     for (int k = 0; k < perX; ++k) {
       const SurfacePoint y = randomPoint(near[static_cast<size_t>(testing::uniform01(rng) * near.size())]);
       const Eigen::Vector3d py = surfacePosition(m, y);
@@ -227,6 +248,10 @@ void interpolation(int n, double dmaxInH, int nx, int perX) {
       const double v[4] = {sd(x, y, PointDistanceScheme::TwoLayerBarycentric), sd(x, y, PointDistanceScheme::Trilateration),
                            sdp(x, y, PointDistanceScheme::TwoLayerBarycentric),
                            sdp(x, y, PointDistanceScheme::Trilateration)};
+      if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]))) {
+        ++missing;
+        continue;
+      }
       for (int s = 0; s < 4; ++s) sum[s][b] += std::abs(v[s] - exact) / exact;
       ++count[b];
     }
@@ -241,6 +266,7 @@ void interpolation(int n, double dmaxInH, int nx, int perX) {
     for (int s = 0; s < 4; ++s) std::printf(" %s |", pct(count[b] ? sum[s][b] / count[b] : 0).c_str());
     std::printf("\n");
   }
+  std::printf("\n%d pairs below 8 h had a vertex pair beyond d_max (reported as far, not counted).\n", missing);
   std::fflush(stdout);
 }
 
@@ -260,7 +286,7 @@ std::vector<int> parseList(const char* s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<int> sizes = {32, 100, 316};
+  std::vector<int> sizes = {32, 64, 100, 316};
   int cgalMax = 45000, tableN = 100, nearN = 64;
   bool quick = false;
   for (int i = 1; i < argc; ++i) {

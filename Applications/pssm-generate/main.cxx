@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "ToolMain.h"
+#include "pssm/Common/AtomicFile.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Generate/GenerateParameters.h"
 
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
     std::istringstream xml(params.toXml());
     for (std::string line; std::getline(xml, line);)
       if (line.find("<output_dir>") == std::string::npos) w.parametersXml += line + "\n";
+    if (!tool.parameterFile().empty())  // e.g. rerunning DIR/generate-params.xml into DIR with --force
+      for (const auto& f : generate::plannedOutputs(cohort, w))
+        ensureNotOverwritingInput((std::filesystem::path(w.outputDir) / f).string(), tool.parameterFile());
     generate::writeCohort(cohort, w);
     return 0;
   });

@@ -165,4 +165,10 @@ TEST_F(GenerateCli, SavedParametersReproduceTheCohort) {
   ASSERT_EQ(run((dir_ / "a" / "generate-params.xml").string() + " -q --output-dir " + (dir_ / "b").string()).code, 0);
   for (const auto& e : fs::directory_iterator(dir_ / "a"))
     EXPECT_EQ(slurp(e.path()), slurp(dir_ / "b" / e.path().filename())) << e.path();
+  // rerunning a cohort's own parameter file into its directory must not overwrite that input
+  const fs::path own = dir_ / "a" / "generate-params.xml";
+  const std::string before = slurp(own);
+  const ToolRun r = run(own.string() + " -q --force --seed 3 --output-dir " + (dir_ / "a").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(slurp(own), before);
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Analytic shapes of the synthetic cohorts as implicit functions: value(p) < 0 inside, > 0
-// outside, 0 on the surface, and close to a signed distance near the surface (exact for sphere,
-// torus and box-bump; a scaled level function for ellipsoids and the coffee bean) so that marching
-// cubes interpolates vertices close to the analytic surface.
+// outside, 0 on the surface, and close to a signed distance near the surface (exact for sphere
+// and torus, exact outside the solid for box-bump; a scaled level function for ellipsoids and the
+// coffee bean) so that marching cubes interpolates vertices close to the analytic surface.
 #include <memory>
 #include <vector>
 

@@ -105,6 +105,31 @@ TEST(ImplicitSurfaceDomain, SphereCurvatureIsOneOverRadius) {
   EXPECT_NEAR(k(0), 1 / 9.0, 0.01 / 9);
 }
 
+TEST(ImplicitSurfaceDomain, CurvatureSmoothingRemovesVoxelNoise) {
+  // A sphere DT with a 0.3-voxel ripple of wavelength ~2.5 voxels (like a DT of a binary image):
+  // its own Hessian is noise; the default smoothing (sigma = 2 voxels) recovers 1/r.
+  const double r = 14;
+  const auto noisy = [&](const PointD<3>& x) {
+    return x.norm() - r + 0.3 * std::sin(2.5 * x(0)) * std::sin(2.5 * x(1)) * std::sin(2.5 * x(2));
+  };
+  const ScalarGrid<3> g = ScalarGrid<3>::sample({44, 44, 44}, PointD<3>::Ones(),
+                                                PointD<3>::Constant(-21.5), noisy);
+  ImplicitDomainOptions raw;
+  raw.curvatureSmoothing = 0;
+  const ImplicitSurfaceDomain<3> smooth(g), rough(g, raw);
+  std::mt19937_64 rng(7);
+  double errSmooth = 0, errRough = 0;
+  const int n = 100;
+  for (int i = 0; i < n; ++i) {
+    const PointD<3> p = smooth.project(r * randomUnit<3>(rng));
+    const double k = 1 / p.norm();
+    errSmooth += (smooth.principalCurvatures(p) - PointD<2>(k, k)).norm() / k / n;
+    errRough += (rough.principalCurvatures(p) - PointD<2>(k, k)).norm() / k / n;
+  }
+  EXPECT_LT(errSmooth, 0.05);
+  EXPECT_GT(errRough, 1.0);
+}
+
 TEST(ImplicitSurfaceDomain, AnisotropicSpacingAndRotatedDirection) {
   // The same sphere sampled on a rotated, anisotropic grid: physical answers must not change.
   const PointD<3> c(5, -3, 2);

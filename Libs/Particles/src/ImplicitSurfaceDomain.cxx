@@ -2,6 +2,7 @@
 
 #include <itkBSplineDecompositionImageFilter.h>
 #include <itkImageRegionConstIterator.h>
+#include <itkSmoothingRecursiveGaussianImageFilter.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -68,17 +69,37 @@ ScalarGrid<D> padLinearly(const ScalarGrid<D>& g, int pad) {
   return cur;
 }
 
-/// Cubic B-spline coefficients of the grid values (ITK, mirror boundary), same geometry.
 template <unsigned D>
-ScalarGrid<D> bsplineCoefficients(const ScalarGrid<D>& dt) {
+typename itk::Image<float, D>::Pointer toItk(const ScalarGrid<D>& g) {
   using Image = itk::Image<float, D>;
-  using Coeff = itk::Image<double, D>;
   auto img = Image::New();
   typename Image::SizeType size;
-  for (unsigned a = 0; a < D; ++a) size[a] = itk::SizeValueType(dt.size[a]);
+  typename Image::SpacingType spacing;
+  for (unsigned a = 0; a < D; ++a) {
+    size[a] = itk::SizeValueType(g.size[a]);
+    spacing[a] = g.spacing(a);
+  }
   img->SetRegions(typename Image::RegionType(size));
+  img->SetSpacing(spacing);
   img->Allocate();
-  std::copy(dt.values.begin(), dt.values.end(), img->GetBufferPointer());  // axis 0 fastest
+  std::copy(g.values.begin(), g.values.end(), img->GetBufferPointer());  // axis 0 fastest
+  return img;
+}
+
+/// Cubic B-spline coefficients of the grid values (ITK, mirror boundary), same geometry.
+/// sigma > 0: of the values smoothed by a recursive Gaussian of physical width sigma.
+template <unsigned D>
+ScalarGrid<D> bsplineCoefficients(const ScalarGrid<D>& dt, double sigma = 0) {
+  using Image = itk::Image<float, D>;
+  using Coeff = itk::Image<double, D>;
+  typename Image::Pointer img = toItk(dt);
+  if (sigma > 0) {
+    auto smooth = itk::SmoothingRecursiveGaussianImageFilter<Image, Image>::New();
+    smooth->SetSigma(sigma);
+    smooth->SetInput(img);
+    smooth->Update();
+    img = smooth->GetOutput();
+  }
   auto filter = itk::BSplineDecompositionImageFilter<Image, Coeff>::New();
   filter->SetSplineOrder(3);
   filter->SetInput(img);
@@ -117,95 +138,28 @@ inline int mirror(int k, int n) {
   return k < n ? k : period - k;
 }
 
-}  // namespace
-
+/// Value, gradient and Hessian of the cubic B-spline with coefficients `coeff` at physical x;
+/// M maps physical offsets to continuous-index offsets.
 template <unsigned D>
-ImplicitSurfaceDomain<D>::ImplicitSurfaceDomain(const std::string& dtPath,
-                                                ImplicitDomainOptions options)
-    : options_(std::move(options)) {
-  const auto img = readImage<D>(dtPath);
-  initialize(gridFromImage<D>(*img), dtPath);
-}
-
-template <unsigned D>
-ImplicitSurfaceDomain<D>::ImplicitSurfaceDomain(const ScalarGrid<D>& dt,
-                                                ImplicitDomainOptions options,
-                                                const std::string& subject)
-    : options_(std::move(options)) {
-  initialize(dt, subject);
-}
-
-template <unsigned D>
-ImplicitSurfaceDomain<D>::~ImplicitSurfaceDomain() = default;
-
-template <unsigned D>
-void ImplicitSurfaceDomain<D>::initialize(const ScalarGrid<D>& dt, const std::string& subject) {
-  dt.validate(subject);
-  if (!options_.firstParticleDirection.empty() && options_.firstParticleDirection.size() != D)
-    throw InvalidArgument(subject + ": firstParticleDirection needs " + std::to_string(D) +
-                          " components");
-  if (!(options_.projectionTolerance > 0) || options_.maxNewtonIterations < 1)
-    throw InvalidArgument(subject + ": projection tolerance and iterations must be positive");
-  minSpacing_ = dt.spacing.minCoeff();
-  band_ = options_.narrowBand > 0 ? options_.narrowBand * minSpacing_
-                                  : std::numeric_limits<double>::infinity();
-  indexFromPhysical_ = dt.spacing.cwiseInverse().asDiagonal() * dt.direction.inverse();
-
-  // Zero crossings: voxels whose value changes sign toward the next voxel on some axis.
-  std::array<std::size_t, D> stride{};
-  stride[0] = 1;
-  for (unsigned a = 1; a < D; ++a) stride[a] = stride[a - 1] * std::size_t(dt.size[a - 1]);
-  std::array<int, D> k{};
-  for (std::size_t i = 0; i < dt.values.size(); ++i) {
-    bool crossing = false;
-    for (unsigned a = 0; a < D && !crossing; ++a)
-      if (k[a] + 1 < dt.size[a]) {
-        const float v0 = dt.values[i], v1 = dt.values[i + stride[a]];
-        crossing = (v0 <= 0) != (v1 <= 0);
-      }
-    if (crossing) crossings_.push_back(i);
-    for (unsigned a = 0; a < D; ++a) {
-      if (++k[a] < dt.size[a]) break;
-      k[a] = 0;
-    }
-  }
-  if (crossings_.empty())
-    throw InvalidArgument(subject + ": the distance transform has no zero level set (no sign change)");
-
-  // Bounding box of the image corners.
-  lower_ = Point::Constant(std::numeric_limits<double>::infinity());
-  upper_ = -lower_;
-  for (unsigned corner = 0; corner < (1u << D); ++corner) {
-    std::array<int, D> c{};
-    for (unsigned a = 0; a < D; ++a) c[a] = (corner >> a) & 1u ? dt.size[a] - 1 : 0;
-    const Point p = dt.physicalPoint(c);
-    lower_ = lower_.cwiseMin(p);
-    upper_ = upper_.cwiseMax(p);
-  }
-  geometry_ = dt;
-  geometry_.values.clear();
-  geometry_.values.shrink_to_fit();
-  coeff_ = bsplineCoefficients<D>(padLinearly(dt, kPad));
-}
-
-template <unsigned D>
-void ImplicitSurfaceDomain<D>::evaluate(const Point& x, double* value, Point* gradient,
-                                        Mat* hessian) const {
-  const Point u = indexFromPhysical_ * (x - coeff_.origin);
+void evaluateSpline(const ScalarGrid<D>& coeff, const MatrixD<D>& M,
+                    const PointD<D>& x, double* value, PointD<D>* gradient, MatrixD<D>* hessian) {
+  using Point = PointD<D>;
+  using Mat = MatrixD<D>;
+  const Point u = M * (x - coeff.origin);
   Weights w[D];
   int idx[D][4];
   for (unsigned a = 0; a < D; ++a) {
     const double f = std::floor(u(a));
     w[a].set(u(a) - f);
     const int base = int(f) - 1;
-    const int n = coeff_.size[a];
+    const int n = coeff.size[a];
     const bool interior = base >= 0 && base + 3 < n;
     for (int j = 0; j < 4; ++j) idx[a][j] = interior ? base + j : mirror(base + j, n);
   }
   // 2D is the 3D loop with a single z tap of weight (1, 0, 0): one code path for both.
-  const float* c = coeff_.values.data();
-  const std::size_t sy = std::size_t(coeff_.size[0]);
-  const std::size_t sz = D == 3 ? sy * std::size_t(coeff_.size[1]) : 0;
+  const float* c = coeff.values.data();
+  const std::size_t sy = std::size_t(coeff.size[0]);
+  const std::size_t sz = D == 3 ? sy * std::size_t(coeff.size[1]) : 0;
   const int nz = D == 3 ? 4 : 1;
   double v = 0, g3[3] = {0, 0, 0}, h3[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
   const bool wantG = gradient != nullptr || hessian != nullptr;
@@ -249,8 +203,99 @@ void ImplicitSurfaceDomain<D>::evaluate(const Point& x, double* value, Point* gr
   }
   if (value) *value = v;
   // Chain rule to physical coordinates: u = M (x - origin).
-  if (gradient) *gradient = indexFromPhysical_.transpose() * gu;
-  if (hessian) *hessian = indexFromPhysical_.transpose() * hu * indexFromPhysical_;
+  if (gradient) *gradient = M.transpose() * gu;
+  if (hessian) *hessian = M.transpose() * hu * M;
+}
+
+}  // namespace
+
+template <unsigned D>
+void ImplicitSurfaceDomain<D>::evaluate(const Point& x, double* value, Point* gradient,
+                                        Mat* hessian) const {
+  evaluateSpline<D>(coeff_, indexFromPhysical_, x, value, gradient, hessian);
+}
+
+template <unsigned D>
+ImplicitSurfaceDomain<D>::ImplicitSurfaceDomain(const std::string& dtPath,
+                                                ImplicitDomainOptions options)
+    : options_(std::move(options)) {
+  const auto img = readImage<D>(dtPath);
+  initialize(gridFromImage<D>(*img), dtPath);
+}
+
+template <unsigned D>
+ImplicitSurfaceDomain<D>::ImplicitSurfaceDomain(const ScalarGrid<D>& dt,
+                                                ImplicitDomainOptions options,
+                                                const std::string& subject)
+    : options_(std::move(options)) {
+  initialize(dt, subject);
+}
+
+template <unsigned D>
+ImplicitSurfaceDomain<D>::~ImplicitSurfaceDomain() = default;
+
+template <unsigned D>
+void ImplicitSurfaceDomain<D>::initialize(const ScalarGrid<D>& dt, const std::string& subject) {
+  dt.validate(subject);
+  if (!options_.firstParticleDirection.empty() && options_.firstParticleDirection.size() != D)
+    throw InvalidArgument(subject + ": firstParticleDirection needs " + std::to_string(D) +
+                          " components");
+  if (!(options_.curvatureSmoothing >= 0))
+    throw InvalidArgument(subject + ": curvature smoothing must be >= 0");
+  if (!(options_.projectionTolerance > 0) || options_.maxNewtonIterations < 1)
+    throw InvalidArgument(subject + ": projection tolerance and iterations must be positive");
+  minSpacing_ = dt.spacing.minCoeff();
+  band_ = options_.narrowBand > 0 ? options_.narrowBand * minSpacing_
+                                  : std::numeric_limits<double>::infinity();
+  indexFromPhysical_ = dt.spacing.cwiseInverse().asDiagonal() * dt.direction.inverse();
+
+  // Zero crossings: voxels whose value changes sign toward the next voxel on some axis.
+  std::array<std::size_t, D> stride{};
+  stride[0] = 1;
+  for (unsigned a = 1; a < D; ++a) stride[a] = stride[a - 1] * std::size_t(dt.size[a - 1]);
+  std::array<int, D> k{};
+  for (std::size_t i = 0; i < dt.values.size(); ++i) {
+    bool crossing = false;
+    for (unsigned a = 0; a < D && !crossing; ++a)
+      if (k[a] + 1 < dt.size[a]) {
+        const float v0 = dt.values[i], v1 = dt.values[i + stride[a]];
+        crossing = (v0 <= 0) != (v1 <= 0);
+      }
+    if (crossing) crossings_.push_back(i);
+    for (unsigned a = 0; a < D; ++a) {
+      if (++k[a] < dt.size[a]) break;
+      k[a] = 0;
+    }
+  }
+  if (crossings_.empty())
+    throw InvalidArgument(subject + ": the distance transform has no zero level set (no sign change)");
+
+  // Bounding box of the image corners.
+  lower_ = Point::Constant(std::numeric_limits<double>::infinity());
+  upper_ = -lower_;
+  for (unsigned corner = 0; corner < (1u << D); ++corner) {
+    std::array<int, D> c{};
+    for (unsigned a = 0; a < D; ++a) c[a] = (corner >> a) & 1u ? dt.size[a] - 1 : 0;
+    const Point p = dt.physicalPoint(c);
+    lower_ = lower_.cwiseMin(p);
+    upper_ = upper_.cwiseMax(p);
+  }
+  geometry_ = dt;
+  geometry_.values.clear();
+  geometry_.values.shrink_to_fit();
+  ScalarGrid<D> padded = padLinearly(dt, kPad);
+  coeff_ = bsplineCoefficients<D>(padded);
+  if (options_.curvatureSmoothing > 0) paddedDt_ = std::move(padded);
+}
+
+template <unsigned D>
+const ScalarGrid<D>& ImplicitSurfaceDomain<D>::curvatureCoefficients() const {
+  if (!(options_.curvatureSmoothing > 0)) return coeff_;
+  std::call_once(curvOnce_, [this] {
+    curvCoeff_ = bsplineCoefficients<D>(paddedDt_, options_.curvatureSmoothing * minSpacing_);
+    paddedDt_ = ScalarGrid<D>();
+  });
+  return curvCoeff_;
 }
 
 template <unsigned D>
@@ -348,7 +393,8 @@ typename SurfaceDomain<D>::Curvatures ImplicitSurfaceDomain<D>::principalCurvatu
     const Point& x) const {
   Point g;
   Mat h;
-  evaluate(x, nullptr, &g, &h);
+  evaluateSpline<D>(curvatureCoefficients(), indexFromPhysical_, x,
+                    nullptr, &g, &h);
   const double len = g.norm();
   if (!(len > 0)) return Curvatures::Zero();
   const Point n = g / len;

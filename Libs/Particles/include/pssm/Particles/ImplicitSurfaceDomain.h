@@ -6,6 +6,7 @@
 // derivatives of one C2 function: Newton projection converges quadratically and
 // finite-difference checks of the derivatives hold to rounding. See
 // docs/algorithms/implicit-domain.md. No ITK in this header: images are read in the .cxx.
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,13 @@ struct ImplicitDomainOptions {
   /// Newton projection stops when |phi| < projectionTolerance * spacing.
   double projectionTolerance = 1e-5;
   int maxNewtonIterations = 50;
+  /// Gaussian smoothing, sigma in voxels of the smallest spacing, of the field that
+  /// principalCurvatures() (and so curvatureMagnitude()) differentiate: the Hessian of a DT made
+  /// from a binary segmentation is voxel noise (the reference system also uses sigma = 2 voxels
+  /// for its Hessians). 0: curvatures of the DT spline itself. The smoothed spline is built on
+  /// the first curvature query (thread-safe), so runs without adaptivity never pay for it.
+  /// value/gradient/hessian/normal/normalJacobian/projection always use the unsmoothed DT.
+  double curvatureSmoothing = 2.0;
   /// Fixed direction (normalized internally) used by firstParticle(): among the zero-crossing
   /// voxels, the one farthest along it (measured from the image origin, so translated copies of
   /// an image pick the same voxel; ties: raster order) whose projection is valid is chosen.
@@ -82,6 +90,11 @@ private:
   ImplicitDomainOptions options_;
   ScalarGrid<D> geometry_;       // input image geometry, no values
   ScalarGrid<D> coeff_;          // cubic B-spline coefficients of the padded DT
+  // Smoothed spline for curvatures, built once on first use from the kept padded DT.
+  const ScalarGrid<D>& curvatureCoefficients() const;
+  mutable std::once_flag curvOnce_;
+  mutable ScalarGrid<D> paddedDt_;   // released after curvCoeff_ is built
+  mutable ScalarGrid<D> curvCoeff_;
   MatrixD<D> indexFromPhysical_; // u = indexFromPhysical_ * (x - origin)
   Point lower_, upper_;
   double minSpacing_ = 1;

@@ -22,6 +22,10 @@ const ParameterTable& geodesicsParameterTable() {
         .input();
     t.add("curve_vertices", ParamType::IntList, "",
           "A chain of vertices forming one curve source (planar updates: the front of a curve is a plane wave)");
+    t.add("curve_points", ParamType::Path, "",
+          "Particle file of a polyline (3D points in order) forming one curve source: sampled at half an edge "
+          "length, moved onto the surface")
+        .input();
     t.add("landmarks", ParamType::Path, "",
           "Particle file of landmarks (mode landmarks): one field `landmark_<k>` per landmark, from its closest "
           "surface point")
@@ -52,9 +56,9 @@ const ParameterTable& geodesicsParameterTable() {
       if (mode == "landmarks" && p.getString("landmarks").empty())
         issues.push_back(p.issue("landmarks", "mode landmarks needs a landmarks file (--landmarks or <landmarks>)"));
       if (mode == "distance" && p.getIntList("source_vertices").empty() && p.getString("source_points").empty() &&
-          p.getIntList("curve_vertices").empty())
-        issues.push_back(p.issue("source_vertices",
-                                 "mode distance needs sources: --source-vertices, --source-points or --curve-vertices"));
+          p.getIntList("curve_vertices").empty() && p.getString("curve_points").empty())
+        issues.push_back(p.issue("source_vertices", "mode distance needs sources: --source-vertices, --source-points, "
+                                                    "--curve-vertices or --curve-points"));
       if (p.getString("output").empty() && p.getString("csv").empty())
         issues.push_back(p.issue("output", "no output: give --output (mesh) and/or --csv"));
     });
@@ -72,6 +76,7 @@ RunOptions runOptions(const Parameters& p) {
   o.csv = p.getPath("csv");
   o.landmarks = p.getPath("landmarks");
   o.sourcePoints = p.getPath("source_points");
+  o.curvePoints = p.getPath("curve_points");
   o.speedArray = p.getString("speed_array");
   o.arrayName = p.getString("array_name");
   o.sourceVertices = p.getIntList("source_vertices");

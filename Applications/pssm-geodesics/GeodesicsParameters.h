@@ -12,7 +12,7 @@ const ParameterTable& geodesicsParameterTable();
 
 struct RunOptions {
   std::string mode;  ///< "distance" or "landmarks"
-  std::string mesh, output, csv, landmarks, sourcePoints, speedArray, arrayName;
+  std::string mesh, output, csv, landmarks, sourcePoints, curvePoints, speedArray, arrayName;
   std::vector<int> sourceVertices, curveVertices;
   bool repair = true;
   FimOptions fim;

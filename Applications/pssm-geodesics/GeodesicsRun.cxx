@@ -84,10 +84,11 @@ int run(const RunOptions& o) {
     if (!o.sourcePoints.empty())
       for (const auto& p : readPoints(o.sourcePoints)) points.points.push_back(closestSurfacePoint(mesh, p));
     if (!points.vertices.empty() || !points.points.empty()) field = fim.solve(points, o.fim);
-    if (!o.curveVertices.empty()) {
-      const auto curve = vertexChainDistance(fim, o.curveVertices, o.fim);
-      for (int i = 0; i < n; ++i) field[i] = std::min(field[i], curve[i]);
-    }
+    auto takeMin = [&](const std::vector<double>& other) {
+      for (int i = 0; i < n; ++i) field[i] = std::min(field[i], other[i]);
+    };
+    if (!o.curveVertices.empty()) takeMin(vertexChainDistance(fim, o.curveVertices, o.fim));
+    if (!o.curvePoints.empty()) takeMin(polylineDistance(fim, mesh, readPoints(o.curvePoints), o.fim));
     names.push_back(o.arrayName);
     fields.push_back(std::move(field));
   }

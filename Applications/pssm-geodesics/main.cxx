@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
                   "Geodesic distance fields on a triangle mesh with MeshFIM (see docs/algorithms/meshfim.md)");
   const ParameterTable& table = geodesics::geodesicsParameterTable();
   tool.addTable(table);
-  std::optional<std::string> mode, mesh, sources, points, curve, landmarks, output, csv, update, speedArray;
+  std::optional<std::string> mode, mesh, sources, points, curve, curvePoints, landmarks, output, csv, update, speedArray;
   std::optional<double> maxDistance, tolerance;
   tool.app().add_option("mode", mode, "distance | landmarks (overrides <mode>; may be left out before a parameter file)");
   tool.addParameterFile(false);
@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   tool.app().add_option("--source-vertices", sources, "Comma-separated source vertex indices");
   tool.app().add_option("--source-points", points, "Particle file of source points");
   tool.app().add_option("--curve-vertices", curve, "Comma-separated vertex chain of a curve source");
+  tool.app().add_option("--curve-points", curvePoints, "Particle file of a polyline curve source");
   tool.app().add_option("--landmarks", landmarks, "Particle file of landmarks (mode landmarks)");
   tool.app().add_option("-o,--output", output, "Output mesh with point-data arrays (.vtk/.vtp)");
   tool.app().add_option("--csv", csv, "Output CSV (one row per vertex)");
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
     if (sources) override("source_vertices", "--source-vertices", list(*sources));
     if (points) override("source_points", "--source-points", *points);
     if (curve) override("curve_vertices", "--curve-vertices", list(*curve));
+    if (curvePoints) override("curve_points", "--curve-points", *curvePoints);
     if (landmarks) override("landmarks", "--landmarks", *landmarks);
     if (output) override("output", "--output", *output);
     if (csv) override("csv", "--csv", *csv);

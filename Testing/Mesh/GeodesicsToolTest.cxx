@@ -1,6 +1,7 @@
 // pssm-geodesics end to end: the scripting form, landmarks mode, XML parameters, bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -85,6 +86,24 @@ TEST_F(GeodesicsTool, LandmarksModeWritesOneArrayPerLandmark) {
   const auto rows = lines(csv);
   EXPECT_EQ(rows[0], "vertex,landmark_0,landmark_1");
   EXPECT_EQ(rows.size(), static_cast<size_t>(mesh_.numVertices() + 1));
+}
+
+TEST_F(GeodesicsTool, CurvePointsSource) {
+  PointMatrix poly(13, 3);
+  for (int j = 0; j <= 12; ++j) poly.row(j) << 1.1 * std::cos(2 * M_PI * j / 12), 1.1 * std::sin(2 * M_PI * j / 12), 0;
+  const std::string path = (dir_ / "curve.particles").string(), csv = (dir_ / "curve.csv").string();
+  writeParticles(path, poly);
+  ASSERT_EQ(run("distance --mesh " + meshPath_ + " --curve-points " + path + " --csv " + csv), 0);
+  std::vector<Eigen::Vector3d> pts;
+  for (int j = 0; j <= 12; ++j) pts.push_back(poly.row(j).transpose());
+  const TriangleMesh m = readMesh(meshPath_);
+  const auto expected = polylineDistance(MeshFIM(m), m, pts);
+  const auto rows = lines(csv);
+  ASSERT_EQ(rows.size(), static_cast<size_t>(mesh_.numVertices() + 1));
+  for (int i = 0; i < mesh_.numVertices(); ++i) {
+    EXPECT_EQ(rows[i + 1], std::to_string(i) + "," + formatDouble17(expected[i])) << i;
+    EXPECT_NEAR(expected[i], std::abs(std::asin(m.V(i, 2) / m.V.row(i).norm())), 0.06);  // coarse mesh: h ~ 0.18
+  }
 }
 
 TEST_F(GeodesicsTool, XmlParametersAndStopDistance) {

@@ -67,9 +67,9 @@ public:
         return;
       }
     }
-    const double before = preserve_ ? levelSetVolume(s.image.GetPointer(), h) : 0.0;
+    const double before = preserve_ ? levelSetVolume<3>(s.image.GetPointer(), h) : 0.0;
     s.image = gaussianBlur<3>(s.image.GetPointer(), sigma);
-    if (preserve_ && !restoreVolume(s.image.GetPointer(), before, h))
+    if (preserve_ && !shiftToVolume<3>(s.image.GetPointer(), before, h))
       s.warnings.push_back("blur: interior volume could not be restored within 3 voxels; left unshifted");
   }
 

@@ -190,7 +190,7 @@ public:
     s.image = antialias<3>(s.image.GetPointer(), iterations_, rms_);
     s.kind = ImageKind::LevelSet;
     // the level set is in voxel units: h = 1
-    if (preserve_ && !restoreVolume(s.image.GetPointer(), target, 1.0))
+    if (preserve_ && !shiftToVolume<3>(s.image.GetPointer(), target, 1.0))
       s.warnings.push_back("antialias: the binary's volume could not be restored; left unshifted");
   }
 

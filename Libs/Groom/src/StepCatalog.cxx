@@ -42,48 +42,6 @@ Matrix4 translation(double x, double y, double z) {
   return T;
 }
 
-/// Interior volume of `band + c` (voxels within 4h of the surface) plus `deep` fully inside voxels.
-static double shiftedVolume(const std::vector<float>& band, double deep, double c, double h, double voxel) {
-  double sum = deep;
-  for (float v : band) sum += std::clamp(0.5 - (double(v) + c) / h, 0.0, 1.0);
-  return sum * voxel;
-}
-
-static void splitBand(const FloatImage3* image, double band, std::vector<float>& near, double& deep) {
-  const float* buf = image->GetBufferPointer();
-  const std::size_t n = image->GetLargestPossibleRegion().GetNumberOfPixels();
-  deep = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (buf[i] < -band) deep += 1;
-    else if (buf[i] < band) near.push_back(buf[i]);
-  }
-}
-
-double levelSetVolume(const FloatImage3* image, double h) {
-  std::vector<float> near;
-  double deep = 0;
-  splitBand(image, 4 * h, near, deep);
-  return shiftedVolume(near, deep, 0.0, h, voxelVolume(image));
-}
-
-bool restoreVolume(FloatImage3* image, double target, double h) {
-  std::vector<float> near;
-  double deep = 0;
-  splitBand(image, 4 * h, near, deep);
-  const double voxel = voxelVolume(image);
-  double lo = -3 * h, hi = 3 * h;  // the volume decreases as the shift grows
-  if (shiftedVolume(near, deep, lo, h, voxel) < target || shiftedVolume(near, deep, hi, h, voxel) > target) return false;
-  for (int it = 0; it < 60; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (shiftedVolume(near, deep, mid, h, voxel) > target ? lo : hi) = mid;
-  }
-  const float c = float(0.5 * (lo + hi));
-  float* buf = image->GetBufferPointer();
-  const std::size_t n = image->GetLargestPossibleRegion().GetNumberOfPixels();
-  for (std::size_t i = 0; i < n; ++i) buf[i] += c;
-  return true;
-}
-
 const std::vector<StepInfo>& stepCatalog() {
   static const std::vector<StepInfo> catalog = {
       {"binarize", "select one label (or threshold) and reject non-binary input", binarizeTable, make_binarize},

@@ -29,10 +29,6 @@ PSSM_DECLARE_STEP(surface)
 double voxelVolume(const FloatImage3* image);
 double minSpacing(const FloatImage3* image);
 Matrix4 translation(double x, double y, double z);
-/// Partial-volume interior volume of a negative-inside function whose values are in units of `h`.
-double levelSetVolume(const FloatImage3* image, double h);
-/// Add the constant (|c| <= 3h) that makes levelSetVolume(image, h) equal `target`; returns false
-/// (image unchanged) when no such constant exists.
-bool restoreVolume(FloatImage3* image, double target, double h);
+
 
 }  // namespace pssm::groom

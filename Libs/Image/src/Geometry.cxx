@@ -153,6 +153,17 @@ template <unsigned D>
 typename FloatImage<D>::Pointer resampleBinary(const FloatImage<D>* binary, const ImageGrid<D>& grid,
                                                int antialiasIterations, double antialiasMaxRms) {
   auto ls = antialias<D>(binary, antialiasIterations, antialiasMaxRms);
+  // Antialias works in index units: on anisotropic voxels it can shrink the shape by up to half a
+  // coarse voxel. Restore the binary's volume first (the level set is in voxel units).
+  std::size_t count = 0;
+  {
+    const float* b = binary->GetBufferPointer();
+    const std::size_t n = binary->GetLargestPossibleRegion().GetNumberOfPixels();
+    for (std::size_t i = 0; i < n; ++i) count += b[i] != 0.0f;
+  }
+  double voxel = 1;
+  for (unsigned d = 0; d < D; ++d) voxel *= binary->GetSpacing()[d];
+  shiftToVolume<D>(ls.GetPointer(), double(count) * voxel, 1.0);
   auto out = resample<D>(ls.GetPointer(), grid, Interpolation::Linear, true);
   itk::ImageRegionIteratorWithIndex<FloatImage<D>> it(out, out->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it) it.Set(it.Get() < 0.0f ? 1.0f : 0.0f);

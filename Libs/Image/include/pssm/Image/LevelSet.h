@@ -32,6 +32,16 @@ typename FloatImage<D>::Pointer gaussianBlur(const FloatImage<D>* image, double 
 template <unsigned D>
 double interiorVolume(const FloatImage<D>* levelSet);
 
+/// The same partial-volume rule for values in units of `unit` (1 for antialias output, which is in
+/// voxels; the smallest spacing for distances).
+template <unsigned D>
+double levelSetVolume(const FloatImage<D>* levelSet, double unit);
+
+/// Add the constant c (|c| <= 3 unit) that makes levelSetVolume(image, unit) equal `targetVolume`.
+/// Returns false, leaving the image unchanged, when no such constant exists.
+template <unsigned D>
+bool shiftToVolume(FloatImage<D>* levelSet, double targetVolume, double unit);
+
 /// Add a constant to every voxel.
 template <unsigned D>
 void addConstant(FloatImage<D>* image, float c);

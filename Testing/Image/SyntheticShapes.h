@@ -1,0 +1,88 @@
+#pragma once
+// Test shapes voxelized analytically on arbitrary grids (spacing, origin, direction), header-only.
+#include <cmath>
+#include <functional>
+
+#include <itkImageRegionIteratorWithIndex.h>
+
+#include "pssm/IO/ImageIO.h"
+
+namespace pssm::test {
+
+struct GridSpec {
+  double origin[3] = {0, 0, 0};
+  double spacing[3] = {1, 1, 1};
+  unsigned size[3] = {32, 32, 32};
+  double rotationZDegrees = 0;  ///< direction = rotation about z
+};
+
+/// Implicit function: negative inside (physical coordinates).
+using Implicit = std::function<double(double, double, double)>;
+
+inline FloatImage3::Pointer emptyImage(const GridSpec& g) {
+  auto img = FloatImage3::New();
+  FloatImage3::RegionType region;
+  FloatImage3::PointType origin;
+  FloatImage3::SpacingType spacing;
+  for (unsigned d = 0; d < 3; ++d) {
+    region.SetSize(d, g.size[d]);
+    origin[d] = g.origin[d];
+    spacing[d] = g.spacing[d];
+  }
+  FloatImage3::DirectionType dir;
+  dir.SetIdentity();
+  const double a = g.rotationZDegrees * M_PI / 180;
+  dir(0, 0) = std::cos(a);
+  dir(0, 1) = -std::sin(a);
+  dir(1, 0) = std::sin(a);
+  dir(1, 1) = std::cos(a);
+  img->SetRegions(region);
+  img->SetOrigin(origin);
+  img->SetSpacing(spacing);
+  img->SetDirection(dir);
+  img->Allocate();
+  img->FillBuffer(0.0f);
+  return img;
+}
+
+/// 0/1 image: `value` where f < 0 at the voxel centre.
+inline FloatImage3::Pointer voxelize(const GridSpec& g, const Implicit& f, float value = 1.0f) {
+  auto img = emptyImage(g);
+  itk::ImageRegionIteratorWithIndex<FloatImage3> it(img, img->GetLargestPossibleRegion());
+  FloatImage3::PointType p;
+  for (; !it.IsAtEnd(); ++it) {
+    img->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    if (f(p[0], p[1], p[2]) < 0) it.Set(value);
+  }
+  return img;
+}
+
+/// Approximate signed distance to an axis-aligned ellipsoid (exact on spheres; first order near the surface).
+inline Implicit ellipsoid(double cx, double cy, double cz, double a, double b, double c) {
+  return [=](double x, double y, double z) {
+    const double u = (x - cx) / a, v = (y - cy) / b, w = (z - cz) / c;
+    const double F = u * u + v * v + w * w - 1;
+    const double gx = 2 * u / a, gy = 2 * v / b, gz = 2 * w / c;
+    const double gn = std::sqrt(gx * gx + gy * gy + gz * gz);
+    return gn > 0 ? F / gn : -std::min({a, b, c});
+  };
+}
+
+inline Implicit sphere(double cx, double cy, double cz, double r) {
+  return [=](double x, double y, double z) {
+    return std::sqrt((x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz)) - r;
+  };
+}
+
+/// Two-slot coffee bean (dissertation ch. 5): a large ellipsoid minus two slot ellipsoids cut from
+/// the top (+z) across the full y extent, leaving a thin floor of `floor` under each slot.
+inline Implicit twoSlotBean(double A, double B, double C, double slotHalfWidth, double slotOffset, double floor) {
+  const Implicit body = ellipsoid(0, 0, 0, A, B, C);
+  // slot ellipsoids centred above the body so they reach down to z = -C + floor
+  const double depth = 2 * C - floor, zc = C;
+  const Implicit s1 = ellipsoid(-slotOffset, 0, zc, slotHalfWidth, 3 * B, depth);
+  const Implicit s2 = ellipsoid(slotOffset, 0, zc, slotHalfWidth, 3 * B, depth);
+  return [=](double x, double y, double z) { return std::max({body(x, y, z), -s1(x, y, z), -s2(x, y, z)}); };
+}
+
+}  // namespace pssm::test

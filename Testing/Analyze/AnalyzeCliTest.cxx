@@ -142,6 +142,28 @@ TEST_F(AnalyzeCli, GroupsGiveTestsTablesAndGroupMeans) {
   EXPECT_TRUE(fs::exists(out / "group_mean_b.particles"));
 }
 
+TEST_F(AnalyzeCli, CovariatesFileGivesGroupsAndRegressions) {
+  auto files = pssm::test::ellipsoidParticleFiles();
+  files.resize(8);
+  std::ofstream csv(dir_ / "covariates.csv");
+  csv << "subject,group,age,constant\n";
+  for (std::size_t i = 0; i < files.size(); ++i)
+    csv << fs::path(files[i]).stem().string() << "," << (i < 4 ? "young" : "old") << "," << 20 + 3 * i << ",1\n";
+  csv.close();
+  const ToolRun r = run(writeXml(files, "<covariates_file>covariates.csv</covariates_file>\n<permutations>99"
+                                        "</permutations><particle_permutations>49</particle_permutations>\n")
+                            .string() +
+                        " --no-report --output-dir " + (dir_ / "cov").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("covariate 'constant' is constant"), std::string::npos) << r.err;
+  const std::string tests = slurp(dir_ / "cov" / "regression_tests.csv");
+  EXPECT_EQ(tests.rfind("covariate,r_squared,f_statistic,permutation_p_value,permutations\nage,", 0), 0u) << tests;
+  EXPECT_TRUE(fs::exists(dir_ / "cov" / "regression_age.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "cov" / "regression_age_intercept.particles"));
+  EXPECT_NE(slurp(dir_ / "cov" / "group_tests.csv").find("young,old,4,4"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "cov" / "pca_scores.csv").find("subject,group,age,constant,mode_1"), std::string::npos);
+}
+
 TEST_F(AnalyzeCli, BadInputExitsTwoWithAClearMessage) {
   auto files = pssm::test::ellipsoidParticleFiles();
   files.resize(4);

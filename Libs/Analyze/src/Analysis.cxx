@@ -9,6 +9,8 @@
 #include "pssm/Common/Logger.h"
 #include "pssm/IO/ParticleFile.h"
 #include "pssm/Statistics/PCA.h"
+#include "pssm/Statistics/Random.h"
+#include "pssm/Statistics/Regression.h"
 
 namespace pssm {
 namespace {
@@ -124,6 +126,27 @@ void analyzeCohort(AnalysisResults& r, const AnalysisSettings& s) {
   r.meanNormals = meanShapeNormals(r);
   if (r.groupNames.size() >= 2) log::info("group tests");
   computeGroupStatistics(r, s.groups);
+
+  r.regressions.clear();
+  for (Eigen::Index c = 0; c < r.covariates.cols(); ++c) {
+    const Vector t = r.covariates.col(c);
+    if (!((t.array() - t.mean()).abs().maxCoeff() > 0)) {
+      log::warning("covariate '" + r.covariateNames[std::size_t(c)] + "' is constant: no regression");
+      continue;
+    }
+    log::info("regression on " + r.covariateNames[std::size_t(c)]);
+    const RegressionResult reg = shapeRegression(
+        r.shapes, t, {s.groups.permutations, deriveSeed(s.groups.seed, 3000017ULL + std::uint64_t(c))});
+    CovariateRegression cr;
+    cr.covariate = r.covariateNames[std::size_t(c)];
+    cr.intercept = reg.intercept;
+    cr.slope = reg.slope;
+    cr.rSquared = reg.rSquared;
+    cr.fStatistic = reg.fStatistic;
+    cr.permutationPValue = reg.permutationPValue;
+    cr.permutations = reg.permutations;
+    r.regressions.push_back(std::move(cr));
+  }
 }
 
 }  // namespace pssm

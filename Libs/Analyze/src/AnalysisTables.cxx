@@ -185,6 +185,31 @@ std::string particleTable(const AnalysisResults& r, const GroupComparison& c) {
   return o.str();
 }
 
+std::string regressionTable(const AnalysisResults& r, const CovariateRegression& c) {
+  static const char* axes = "xyz";
+  std::ostringstream o;
+  o << "particle";
+  for (int d = 0; d < r.dims; ++d) o << ",slope_" << axes[d];
+  for (int d = 0; d < r.dims; ++d) o << ",intercept_" << axes[d];
+  o << '\n';
+  for (Eigen::Index j = 0; j < r.particles; ++j) {
+    o << j;
+    for (int d = 0; d < r.dims; ++d) o << ',' << num(c.slope(r.dims * j + d));
+    for (int d = 0; d < r.dims; ++d) o << ',' << num(c.intercept(r.dims * j + d));
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string regressionTests(const AnalysisResults& r) {
+  std::ostringstream o;
+  o << "covariate,r_squared,f_statistic,permutation_p_value,permutations\n";
+  for (const auto& c : r.regressions)
+    o << csvField(c.covariate) << ',' << num(c.rSquared) << ',' << num(c.fStatistic) << ','
+      << num(c.permutationPValue) << ',' << c.permutations << '\n';
+  return o.str();
+}
+
 std::string curvesJson(const EvaluationCurves& c) {
   Vector modes(Eigen::Index(c.modes.size()));
   for (std::size_t i = 0; i < c.modes.size(); ++i) modes(Eigen::Index(i)) = c.modes[i];
@@ -221,6 +246,13 @@ std::string summaryJson(const AnalysisResults& r) {
       << ",\"df1\":" << c.fDf1 << ",\"df2\":" << c.fDf2 << ",\"f_p_value\":" << num(c.fPValue)
       << ",\"permutation_p_value\":" << num(c.permutationPValue) << ",\"permutations\":" << c.permutations
       << ",\"adjusted_p_value\":" << num(c.permutationPValueAdjusted) << "}";
+  }
+  o << "],\n\"regressions\":[";
+  for (std::size_t i = 0; i < r.regressions.size(); ++i) {
+    const CovariateRegression& c = r.regressions[i];
+    o << (i ? ",\n" : "\n") << "{\"covariate\":" << jsonString(c.covariate) << ",\"r_squared\":" << num(c.rSquared)
+      << ",\"f_statistic\":" << num(c.fStatistic) << ",\"permutation_p_value\":" << num(c.permutationPValue)
+      << ",\"permutations\":" << c.permutations << "}";
   }
   o << "]\n}\n";
   return o.str();
@@ -259,6 +291,13 @@ std::vector<std::string> writeAnalysisTables(const AnalysisResults& r, const Ana
           ++n;
         }
       g.shape("group_mean_" + safeName(name), sum / double(n));
+    }
+  }
+  if (!r.regressions.empty()) {
+    g.text("regression_tests.csv", regressionTests(r));
+    for (const auto& c : r.regressions) {
+      g.text("regression_" + safeName(c.covariate) + ".csv", regressionTable(r, c));
+      g.shape("regression_" + safeName(c.covariate) + "_intercept", c.intercept);
     }
   }
   g.text("analysis.json", summaryJson(r));

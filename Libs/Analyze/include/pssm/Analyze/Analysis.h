@@ -46,7 +46,9 @@ void analyzeCohort(AnalysisResults& results, const AnalysisSettings& settings);
 /// Writes into results.outputDir (created if needed): pca_eigenvalues.csv, pca_scores.csv,
 /// pca_modes.csv, analysis.json, mean_shape*.particles, modes/mode_<m>_<sigma>sd*.particles,
 /// evaluation_reference.csv, evaluation_standard.csv, and with groups group_tests.csv,
-/// group_<A>_vs_<B>_particles.csv and group_mean_<G>*.particles. Every file is written atomically;
+/// group_<A>_vs_<B>_particles.csv and group_mean_<G>*.particles, with covariates
+/// regression_tests.csv, regression_<name>.csv and regression_<name>_intercept*.particles.
+/// Every file is written atomically;
 /// returns the file names relative to the output directory.
 std::vector<std::string> writeAnalysisTables(const AnalysisResults& results, const AnalysisSettings& settings);
 

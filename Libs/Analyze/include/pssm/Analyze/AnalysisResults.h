@@ -54,6 +54,16 @@ struct GroupComparison {
   PointMatrix ldaDisplacement; ///< particles x dims: ldaDirection reshaped (per-particle vectors)
 };
 
+/// Ordinary least-squares regression of the shapes on one numeric covariate (Regression.h).
+struct CovariateRegression {
+  std::string covariate;     ///< name in AnalysisResults::covariateNames
+  Vector intercept, slope;   ///< D: shape at covariate 0, shape change per unit of the covariate
+  double rSquared = 0;       ///< over all coordinates
+  double fStatistic = 0;     ///< R^2 / ((1 - R^2) / (N - 2))
+  double permutationPValue = 1;  ///< (B+1)/(P+1), covariate values permuted
+  int permutations = 0;
+};
+
 struct AnalysisResults {
   std::string outputDir;  ///< where every output goes (exists when results are handed on)
 
@@ -86,6 +96,7 @@ struct AnalysisResults {
   std::vector<std::string> groupNames;   ///< distinct labels in order of first appearance
   std::vector<std::string> covariateNames;  ///< numeric covariate columns (e.g. "age")
   Matrix covariates;                        ///< N x covariateNames.size(), or empty
+  std::vector<CovariateRegression> regressions;  ///< one per non-constant covariate
 
   // ---- evaluation
   EvaluationCurves evaluationReference;  ///< definition "reference" (reference ShapeEvaluation)

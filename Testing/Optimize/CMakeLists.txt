@@ -15,3 +15,8 @@ pssm_add_gtest(NAME OptimizeIntegrationTests
   SOURCES OptimizeRunTest.cxx
   LIBS pssmOptimizeTestSupport
   LABEL integration)
+
+pssm_add_gtest(NAME OptimizeReferenceTests
+  SOURCES ReferenceCasesTest.cxx CohortTest.cxx
+  LIBS pssmOptimizeTestSupport
+  LABEL slow)

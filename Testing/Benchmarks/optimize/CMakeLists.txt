@@ -1,0 +1,7 @@
+if(NOT TARGET pssmOptimize)
+  return()
+endif()
+add_executable(pssm-bench-optimize OptimizeBenchmark.cxx)
+target_link_libraries(pssm-bench-optimize PRIVATE ParticleSSM::Optimize)
+pssm_target_warnings(pssm-bench-optimize)
+set_target_properties(pssm-bench-optimize PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

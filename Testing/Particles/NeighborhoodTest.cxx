@@ -45,7 +45,10 @@ void compareWithBruteForce(unsigned seed) {
       grid.update(i, np);
       const double r = 0.05 + 12 * uniform(rng) * uniform(rng);
       const int j = int(rng() % 300);
-      grid.query(pts[std::size_t(j)], r, j, got);
+      if (q % 2)
+        grid.query(pts[std::size_t(j)], r, j, got);
+      else  // same answer while the cell size follows the radii (rehashes happen here)
+        grid.queryAdapting(pts[std::size_t(j)], r, j, got);
       const auto want = bruteForce<D>(pts, pts[std::size_t(j)], r, j);
       ASSERT_EQ(got.size(), want.size()) << "cell " << cell << " radius " << r;
       for (std::size_t k = 0; k < got.size(); ++k) {
@@ -79,6 +82,12 @@ TEST(HashGrid, RebuiltGridAnswersIdentically) {
     for (std::size_t k = 0; k < na.size(); ++k) ASSERT_EQ(na[k].index, nb[k].index);
   }
   EXPECT_THROW(HashGrid<3>(0.0), InvalidArgument);
+  // queryAdapting moves the cell size toward the radii asked for.
+  HashGrid<3> c(0.5);
+  c.rebuild(P);
+  for (int i = 0; i < 50; ++i) c.queryAdapting(c.point(i), 6.0, i, na);
+  EXPECT_GT(c.cellSize(), 3.0);
+  EXPECT_LE(c.cellSize(), 6.0);
 }
 
 TEST(AngularWeight, ReferenceFormula) {

@@ -142,6 +142,16 @@ void HashGrid<D>::query(const PointD<D>& x, double radius, int exclude,
 }
 
 template <unsigned D>
+void HashGrid<D>::queryAdapting(const PointD<D>& x, double radius, int exclude,
+                                std::vector<Neighbor>& out) {
+  if (radius > 0 && std::isfinite(radius)) {
+    meanRadius_ = meanRadius_ > 0 ? 0.9 * meanRadius_ + 0.1 * radius : radius;
+    if (meanRadius_ > 2 * cellSize_ || meanRadius_ < 0.5 * cellSize_) setCellSize(meanRadius_);
+  }
+  query(x, radius, exclude, out);
+}
+
+template <unsigned D>
 double angularWeight(const PointD<D>& ni, const PointD<D>& nj, double flatCutoff) {
   const double c = ni.dot(nj);
   if (c >= flatCutoff) return 1.0;

@@ -215,6 +215,11 @@ void ParticleSystem<D>::neighbors(int dom, int i, double radius, std::vector<Nei
 }
 
 template <unsigned D>
+void ParticleSystem<D>::neighbors(int dom, int i, double radius, std::vector<Neighbor>& out) {
+  grids_[std::size_t(dom)].queryAdapting(localPosition(dom, i), radius, i, out);
+}
+
+template <unsigned D>
 void ParticleSystem<D>::neighborsOf(int dom, const Point& x, double radius, int exclude,
                                     std::vector<Neighbor>& out) const {
   grids_[std::size_t(dom)].query(x, radius, exclude, out);

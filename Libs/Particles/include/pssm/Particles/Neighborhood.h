@@ -39,6 +39,11 @@ public:
   /// Every particle j != exclude with 0 < |x_j - x| < radius, sorted by j (reference semantics:
   /// coincident points are not neighbours). `out` is cleared first. exclude = -1: none.
   void query(const PointD<D>& x, double radius, int exclude, std::vector<Neighbor>& out) const;
+  /// query() that also tunes the cell size to the radii asked for: it keeps a running mean of the
+  /// radii (weight 0.1 for the newest) and rehashes with cell size = that mean once it is more than
+  /// a factor 2 away from the current cell size (cost per query is then about 3^D cells). The
+  /// answer is identical to query(); only the speed differs. Not for concurrent use on one grid.
+  void queryAdapting(const PointD<D>& x, double radius, int exclude, std::vector<Neighbor>& out);
 
 private:
   using Key = std::uint64_t;
@@ -49,6 +54,7 @@ private:
   void removeFromCell(int i);
 
   double cellSize_;
+  double meanRadius_ = 0;  // running mean of queryAdapting radii (0: none yet)
   std::vector<PointD<D>> points_;
   std::vector<Key> keyOfPoint_;
   std::vector<int> slotOfPoint_;  // position of the point inside its cell's vector

@@ -103,6 +103,10 @@ public:
   // ---- neighbourhoods ----------------------------------------------------------------------
   /// Particles of domain dom within `radius` of particle i (excluding i), sorted by index.
   void neighbors(int dom, int i, double radius, std::vector<Neighbor>& out) const;
+  /// Same answer; the non-const overload also tunes the domain's grid cell size to the radii
+  /// asked for (HashGrid::queryAdapting), so the optimizer never has to. Safe concurrently for
+  /// different shapes (each domain has its own grid), like setLocalPosition.
+  void neighbors(int dom, int i, double radius, std::vector<Neighbor>& out);
   /// Same for an arbitrary point (exclude = -1 for none).
   void neighborsOf(int dom, const Point& x, double radius, int exclude,
                    std::vector<Neighbor>& out) const;

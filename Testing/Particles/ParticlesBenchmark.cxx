@@ -14,36 +14,23 @@ const ImplicitSurfaceDomain<3>& sphere40() {
   return *dom;
 }
 
-void BM_ValueGradient(benchmark::State& state) {
+/// Spline evaluation at points near the r = 40 sphere; range(0) = 1 adds the Hessian.
+void BM_Evaluate(benchmark::State& state) {
   const auto& dom = sphere40();
+  const bool withHessian = state.range(0) != 0;
   std::mt19937_64 rng(1);
   std::vector<PointD<3>> pts;
   for (int i = 0; i < 1024; ++i) pts.push_back(40 * randomUnit<3>(rng));
   std::size_t k = 0;
+  double v;
+  PointD<3> g;
+  MatrixD<3> h;
   for (auto _ : state) {
-    double v;
-    PointD<3> g;
-    dom.evaluate(pts[k++ % pts.size()], &v, &g, nullptr);
+    dom.evaluate(pts[k++ % pts.size()], &v, &g, withHessian ? &h : nullptr);
     benchmark::DoNotOptimize(g);
   }
 }
-BENCHMARK(BM_ValueGradient);
-
-void BM_ValueGradientHessian(benchmark::State& state) {
-  const auto& dom = sphere40();
-  std::mt19937_64 rng(2);
-  std::vector<PointD<3>> pts;
-  for (int i = 0; i < 1024; ++i) pts.push_back(40 * randomUnit<3>(rng));
-  std::size_t k = 0;
-  for (auto _ : state) {
-    double v;
-    PointD<3> g;
-    MatrixD<3> h;
-    dom.evaluate(pts[k++ % pts.size()], &v, &g, &h);
-    benchmark::DoNotOptimize(h);
-  }
-}
-BENCHMARK(BM_ValueGradientHessian);
+BENCHMARK(BM_Evaluate)->Arg(0)->Arg(1);
 
 void BM_MoveTangentStep(benchmark::State& state) {
   const auto& dom = sphere40();

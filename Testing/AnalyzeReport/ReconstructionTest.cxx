@@ -13,6 +13,7 @@
 #include "pssm/Analyze/ReconstructionWarp.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/IO/MeshIO.h"
+#include "pssm/IO/ParticleFile.h"
 
 namespace fs = std::filesystem;
 using namespace pssm;
@@ -246,4 +247,41 @@ TEST(Reconstruction, ExplainsWhyThereAreNoSurfaces) {
   const ReconstructedSurfaces sm = reconstructSurfaces(moved, {});
   EXPECT_FALSE(sm.available);
   EXPECT_NE(sm.note.find("different coordinate frames"), std::string::npos) << sm.note;
+}
+
+TEST(Reconstruction, GroomedMeshWithWorldParticlesUsesTheLocalParticles) {
+  // The optimizer's world particles are a similarity transform of its local ones, which lie on the
+  // groomed mesh: the template goes through the local file beside the world file.
+  const fs::path dir = fs::path(PSSM_BINARY_DIR) / "Testing" / "AnalyzeReport" / "reconstruction-local";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const TriangleMesh groomed = ellipsoid(3);
+  writeMesh((dir / "s0.vtk").string(), groomed);
+  const int m = 120, stride = groomed.numVertices() / m;
+  PointMatrix local(m, 3);
+  for (int j = 0; j < m; ++j) local.row(j) = groomed.V.row(j * stride);
+  Eigen::Matrix3d rot = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::RowVector3d shift(100, -40, 7);
+  auto toWorld = [&](const PointMatrix& p) { return PointMatrix(((1.1 * p) * rot.transpose()).rowwise() + shift); };
+  writeParticles((dir / "s0_local.particles").string(), local);
+  AnalysisResults r;
+  r.particles = m;
+  r.particlesPerDomain = {m};
+  r.shapes.resize(3 * m, 1);
+  const PointMatrix world = toWorld(local);
+  for (int j = 0; j < m; ++j) r.shapes.block<3, 1>(3 * j, 0) = world.row(j).transpose();
+  r.mean = r.shapes.col(0);
+  r.subjectNames = {"s0"};
+  r.subjectFiles = {(dir / "s0_world.particles").string()};
+  r.meshFiles = {(dir / "s0.vtk").string()};
+  {
+    const SurfaceReconstructor rec(r, {});
+    ASSERT_TRUE(rec.available()) << rec.note();
+    EXPECT_NE(rec.note().find("s0_local.particles"), std::string::npos) << rec.note();
+    EXPECT_LT((rec.shape(r.mean).V - toWorld(groomed.V)).cwiseAbs().maxCoeff(), 1e-8);  // affine: exact
+  }
+  fs::remove(dir / "s0_local.particles");
+  const SurfaceReconstructor none(r, {});
+  EXPECT_FALSE(none.available());
+  EXPECT_NE(none.note().find("different coordinate frames"), std::string::npos) << none.note();
 }

@@ -16,6 +16,7 @@
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Logger.h"
 #include "pssm/IO/MeshIO.h"
+#include "pssm/IO/ParticleFile.h"
 
 namespace fs = std::filesystem;
 
@@ -149,6 +150,26 @@ double medianEdgeLength(const TriangleMesh& m) {
   return e[e.size() / 2];
 }
 
+/// Whether `points` lie on `m`: median nearest-vertex distance within twice the larger of the
+/// particle spacing and the mesh's median edge length. Reports both numbers.
+bool onSurface(const PointMatrix& points, const TriangleMesh& m, double& off, double& tol) {
+  off = medianDistanceToVertices(points, m);
+  tol = 2.0 * std::max(medianNearestNeighbourDistance(points), medianEdgeLength(m));
+  return off <= tol;
+}
+
+/// "<dir>/<stem>_local.particles" beside subject file `index` when its name ends in
+/// "_world.particles" and the sibling exists; "" otherwise.
+std::string localParticleSibling(const AnalysisResults& r, size_t index) {
+  if (index >= r.subjectFiles.size()) return "";
+  const std::string& f = r.subjectFiles[index];
+  const std::string tag = "_world.particles";
+  if (f.size() < tag.size() || f.compare(f.size() - tag.size(), tag.size(), tag) != 0) return "";
+  const std::string local = f.substr(0, f.size() - tag.size()) + "_local.particles";
+  std::error_code ec;
+  return fs::is_regular_file(local, ec) ? local : "";
+}
+
 /// Largest |r_j - r_k| / (R * angle_jk) over each particle and its angular nearest neighbour
 /// (r: distance to the centroid, R: mean r).
 double radialSlope(const PointMatrix& p) {
@@ -259,18 +280,34 @@ SurfaceReconstructor::SurfaceReconstructor(const AnalysisResults& r, const Recon
     const std::string name = size_t(s) < r.subjectNames.size() ? r.subjectNames[s] : std::to_string(s);
     I.note = "template: mesh of subject " + name + (opt.templateSubject >= 0 ? " (chosen)" : " (closest to the mean)");
     for (int d = 0; d < domains; ++d) {  // the particles must lie on their mesh (same coordinate frame)
-      const double off = medianDistanceToVertices(warper.domains[d].source, warper.domains[d].surface);
-      const double tol = 2.0 * std::max(medianNearestNeighbourDistance(warper.domains[d].source),
-                                        medianEdgeLength(warper.domains[d].surface));
-      if (off > tol) {
-        std::ostringstream msg;
-        msg << "the particles of subject " << name << " lie a median " << off << " away from its mesh "
-            << r.meshFiles[size_t(s) * domains + d] << " (tolerance " << tol
-            << "): mesh and particles are in different coordinate frames (world particles with groomed "
-               "meshes?): no surfaces";
-        I.note = msg.str();
-        warper.domains.clear();
-        return;
+      DomainWarp& w = warper.domains[d];
+      const std::string meshFile = r.meshFiles[size_t(s) * domains + d];
+      double off = 0.0, tol = 0.0;
+      if (!onSurface(w.source, w.surface, off, tol)) {
+        // World particles with a groomed (local-frame) mesh: the optimizer's sibling
+        // "<stem>_local.particles" lies on that mesh, and the spline (affine part included) then
+        // carries the mesh from the local frame into the world frame of the shapes.
+        const std::string local = localParticleSibling(r, size_t(s) * domains + d);
+        double offLocal = 0.0, tolLocal = 0.0;
+        bool usedLocal = false;
+        if (!local.empty()) {
+          const PointMatrix lp = readParticles(local, 3);
+          if (lp.rows() == w.source.rows() && onSurface(lp, w.surface, offLocal, tolLocal)) {
+            w.source = lp;
+            usedLocal = true;
+            I.note += "; its local particles " + fs::path(local).filename().string() +
+                      " map the mesh into the frame of the world particles";
+          }
+        }
+        if (!usedLocal) {
+          std::ostringstream msg;
+          msg << "the particles of subject " << name << " lie a median " << off << " away from its mesh " << meshFile
+              << " (tolerance " << tol << ") and no matching _local.particles file lies on it: mesh and particles are "
+              << "in different coordinate frames: no surfaces";
+          I.note = msg.str();
+          warper.domains.clear();
+          return;
+        }
       }
     }
   } else {

@@ -42,7 +42,8 @@ void evaluationPlots(const EvaluationCurves& c, const std::string& outputDir, co
     std::string yLabel;
   };
   const Item items[] = {
-      {"compactness", &c.compactness, &c.compactnessSe, "cumulative variance fraction"},
+      {"compactness", &c.compactness, &c.compactnessSe,
+       ref ? "cumulative variance fraction" : "cumulative variance (length²)"},
       {"generalization", &c.generalization, &c.generalizationSe,
        ref ? "mean particle distance" : "mean squared particle error"},
       {"specificity", &c.specificity, &c.specificitySe, ref ? "mean particle distance" : "mean squared particle error"}};
@@ -133,7 +134,9 @@ void makePlots(const AnalysisResults& r, const std::string& outputDir, const Rep
         }
       s.series.push_back(ser);
     }
-    f.scatter.push_back(plot(outputDir, o, "pca_scores", s, "Scores on the first two modes, coloured by group"));
+    f.scatter.push_back(plot(outputDir, o, "pca_scores", s,
+                             r.groupLabels.empty() ? "Scores of the subjects on the first two modes"
+                                                   : "Scores on the first two modes, coloured by group"));
   }
 }
 

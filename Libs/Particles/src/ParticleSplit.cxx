@@ -79,11 +79,12 @@ SplitReport ParticleSystem<D>::split(int d, int count, const SplitOptions& optio
       const Point t = tangentDirection(domain, parent, directions[std::size_t(j)]);
       Point child = parent + eps * t;
       if (!isDomainFixed(dom)) {
-        // +eps, -eps, +eps/2, -eps/2, ...: the first valid projected position wins; anything but
-        // the first try is a fallback (its direction differs from the other shapes').
+        // +eps, +eps/2, ..., +eps/32, then the same backwards: the first valid projected position
+        // wins (shorter offsets first keep the direction shared with the other shapes); anything
+        // but the first try is a fallback.
         int used = -1;
         for (int k = 0; k < 12 && used < 0; ++k) {
-          const double off = (k % 2 ? -eps : eps) * std::ldexp(1.0, -(k / 2));
+          const double off = (k < 6 ? eps : -eps) * std::ldexp(1.0, -(k % 6));
           Point y;
           if (domain.tryProject(parent + off * t, y) && domain.isValid(y) && y != parent) {
             child = y;

@@ -119,8 +119,8 @@ public:
   /// parent j gets child n + j (n = count before). The child is placed at
   /// parent + offset * t, with t the tangential part of splitDirection(seed, d, n + j) -- the
   /// same direction for child n+j on every shape -- then projected. If that position is invalid
-  /// (constraints, bounds) the opposite direction and then halved offsets are tried (counted in
-  /// fallbacks). Fixed domains receive the unprojected offset position. Splitting a subset makes
+  /// (constraints, bounds) halved offsets (down to 1/32) and then the opposite direction are
+  /// tried (counted in fallbacks). Fixed domains receive the unprojected offset position. Splitting a subset makes
   /// every final count reachable (e.g. 100 = 64 + 36).
   SplitReport split(int d, int count, const SplitOptions& options = {});
   /// Unit direction for new particle `newIndex` of domain type d: a fresh std::mt19937_64 seeded

@@ -106,6 +106,33 @@ TEST_F(GeodesicsTool, CurvePointsSource) {
   }
 }
 
+TEST_F(GeodesicsTool, TwoSlotCoffeeBeanFromPssmGenerate) {
+  const std::string gen = std::string(PSSM_TOOL_DIR) + "/pssm-generate";
+  if (!fs::exists(gen)) GTEST_SKIP() << "pssm-generate not built";
+  const std::string xml = (dir_ / "bean.xml").string(), out = (dir_ / "beans").string();
+  std::ofstream(xml) << "<family>coffee_bean</family>\n<count>1</count>\n<slots>2</slots>\n<write_meshes>1</write_meshes>\n"
+                        "<mesh_extension>.vtk</mesh_extension>\n";
+  ASSERT_EQ(std::system((gen + " " + xml + " --output-dir " + out + " -q").c_str()), 0);
+  const std::string mesh = out + "/coffee_bean_000.vtk", lms = out + "/coffee_bean_000.particles";
+  const std::string vtk = (dir_ / "bean_geo.vtk").string(), csv = (dir_ / "bean_geo.csv").string();
+  ASSERT_EQ(run("landmarks --mesh " + mesh + " --landmarks " + lms + " --output " + vtk + " --csv " + csv), 0);
+  const PointMatrix L = readParticles(lms, 3);
+  ASSERT_EQ(L.rows(), 7);  // 3 per slot + 1 on the ridge
+  const TriangleMesh m = readMesh(vtk);
+  EXPECT_EQ(lines(csv)[0], "vertex,landmark_0,landmark_1,landmark_2,landmark_3,landmark_4,landmark_5,landmark_6");
+  for (int k = 0; k < 7; ++k) {
+    const Eigen::VectorXd f = m.pointData.at("landmark_" + std::to_string(k)).col(0);
+    const SurfacePoint p = closestSurfacePoint(m, L.row(k).transpose());
+    const Eigen::Vector3d x = surfacePosition(m, p);
+    EXPECT_LT((x - L.row(k).transpose()).norm(), 0.5);  // landmarks lie on the generated surface
+    for (int i = 0; i < m.numVertices(); ++i) {
+      ASSERT_TRUE(std::isfinite(f[i]));
+      // a geodesic is never shorter than the chord (float storage in the VTK file: 1e-6)
+      EXPECT_GE(f[i], (m.V.row(i).transpose() - x).norm() * (1 - 1e-6) - 1e-5) << k << " " << i;
+    }
+  }
+}
+
 TEST_F(GeodesicsTool, XmlParametersAndStopDistance) {
   const std::string xml = (dir_ / "geo.xml").string(), csv = (dir_ / "x.csv").string();
   std::ofstream(xml) << "<mesh>sphere.vtk</mesh>\n<source_vertices>0</source_vertices>\n<csv>x.csv</csv>\n"

@@ -91,8 +91,12 @@ void singleSource(const std::vector<int>& sizes, int cgalMax) {
     const MeshFIM& fim = *fimp;
     const double h = fim.meanEdgeLength();
     std::vector<double> exact;
-    double tExact = 0;
-    if (nv <= cgalMax) tExact = seconds([&] { exact = testing::cgalExactDistances(m, 0); });
+    double tExact = 0, cExact = 0;
+    if (nv <= cgalMax) {
+      const double c0 = threadCpu();
+      tExact = seconds([&] { exact = testing::cgalExactDistances(m, 0); });
+      cExact = threadCpu() - c0;
+    }
     auto row = [&](const char* name, double t, double cpu, const std::vector<double>& d, const char* setupText) {
       const ErrorStats e = relativeError(d, ref, 2 * h, 0.95 * kPi);
       std::string vsExact = exact.empty() ? "not run" : pct(relativeError(d, exact, 2 * h, 1e300).mean);
@@ -113,7 +117,7 @@ void singleSource(const std::vector<int>& sizes, int cgalMax) {
     double cDij = 0;
     const double tDij = medianTime(3, [&] { dj = edgeGraphDistance(topo, {0}); }, &cDij);
     row("Dijkstra (edge graph)", tDij, cDij, dj, "-");
-    if (!exact.empty()) row("CGAL exact (ICH)", tExact, tExact, exact, "-");
+    if (!exact.empty()) row("CGAL exact (ICH)", tExact, cExact, exact, "-");
     else std::printf("| %d | - | CGAL exact (ICH) | not run (> %d vertices; time grows ~n^1.8) | | | | | |\n", nv, cgalMax);
     delete fimp;
     std::fflush(stdout);

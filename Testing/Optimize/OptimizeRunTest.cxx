@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sys/wait.h>
 
 #include "OptimizeTestSupport.h"
 #include "pssm/Common/Threads.h"
@@ -174,4 +175,31 @@ TEST(OptimizeRun, InitializeOnlyAndPointFilesRestart) {
   ASSERT_EQ(s2.phases.size(), 1u);
   EXPECT_EQ(s2.phases[0].name, "optimize");
   EXPECT_EQ(readParticles(dir + "/out2/ell0_local.particles").rows(), 100);
+}
+
+TEST(OptimizeCli, BadParameterFileExitsWith2NamingFileAndLine) {
+  const std::string dir = freshDirectory("cli");
+  std::ofstream(dir + "/bad.xml") << "<?xml version=\"1.0\" ?>\n<number_of_particles>32</number_of_particles>\n"
+                                     "<domains_per_shape>2</domains_per_shape>\n<inputs>missing.nrrd</inputs>\n";
+  const std::string cmd = std::string(PSSM_TOOL_DIR) + "/pssm-optimize " + dir + "/bad.xml 2> " + dir + "/err.txt";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string err = readFileBytes(dir + "/err.txt");
+  EXPECT_NE(err.find("pssm-optimize: error: " + dir + "/bad.xml:2: <number_of_particles> has 1 entries but "
+                     "<domains_per_shape> is 2"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("input file '" + dir + "/missing.nrrd' does not exist"), std::string::npos) << err;
+}
+
+TEST(OptimizeCli, InitializeRunsTheSplitsOnly) {
+  const std::string dir = freshDirectory("cli-init");
+  const auto inputs = makeEllipsoids(dir, 2);
+  std::ofstream(dir + "/p.xml") << xmlFor(inputs, kSmall);
+  const std::string cmd = std::string(PSSM_TOOL_DIR) + "/pssm-initialize --quiet " + dir + "/p.xml";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(readParticles(dir + "/out/ell1_world.particles").rows(), 100);
+  EXPECT_TRUE(fs::exists(dir + "/out/initialize_summary.json"));
+  EXPECT_FALSE(fs::exists(dir + "/out/optimize_summary.json"));
 }

@@ -174,8 +174,14 @@ void MeshFIM::run(const GeodesicSources& sources, const FimOptions& options, Wor
       if (q < p) { T[v] = q; label[v] = lab; }
       if (p - q <= eps) {  // converged: wake the vertices that read v
         state[v] = kIdle;
-        if (T[v] <= options.stopDistance)
-          for (int j = depStart_[v]; j < depStart_[v + 1]; ++j) tryActivate(depIndex_[j]);
+        if (T[v] <= options.stopDistance) {
+          // Planar updates on acute (virtual) triangles are causal: a dependent already below v is
+          // upwind of it and v cannot lower it, so it is not re-solved (halves the solves). The
+          // circular update is not causal: values from a point source wake every dependent.
+          const double tv = (circular && label[v] >= 0) ? -kInf : T[v];
+          for (int j = depStart_[v]; j < depStart_[v + 1]; ++j)
+            if (T[depIndex_[j]] > tv) tryActivate(depIndex_[j]);
+        }
       } else {
         ws.next.push_back(v);
       }

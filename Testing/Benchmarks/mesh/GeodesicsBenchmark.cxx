@@ -2,7 +2,7 @@
 // the edge graph and CGAL's exact method, near-field errors, the femur mesh, the geodesic table
 // at d_max = 10 h, and point-to-point interpolation errors. Prints Markdown.
 //
-//   pssm-bench-geodesics [--quick] [--cgal-max N] [--sizes n1,n2,...] [--table-n n]
+//   pssm-bench-geodesics [--quick] [--cgal-max N] [--sizes n1,n2,...] [--table-n n] [--sections a,b]
 // Sizes are icosphere frequencies (10 n^2 + 2 vertices). Times are wall-clock, one thread for
 // the single-source runs; the table is timed with 1 thread and with all threads.
 #include <omp.h>
@@ -293,13 +293,16 @@ int main(int argc, char** argv) {
   std::vector<int> sizes = {32, 64, 100, 316};
   int cgalMax = 45000, tableN = 100, nearN = 64;
   bool quick = false;
+  std::string sections = "single,near,femur,table,interpolation";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--sections") && i + 1 < argc) sections = argv[++i];
     else if (!std::strcmp(argv[i], "--cgal-max") && i + 1 < argc) cgalMax = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = parseList(argv[++i]);
     else if (!std::strcmp(argv[i], "--table-n") && i + 1 < argc) tableN = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s [--quick] [--cgal-max N] [--sizes n1,n2] [--table-n n]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--cgal-max N] [--sizes n1,n2] [--table-n n] [--sections "
+                   "single,near,femur,table,interpolation]\n", argv[0]);
       return 2;
     }
   }
@@ -310,10 +313,11 @@ int main(int argc, char** argv) {
     nearN = 32;
   }
   std::printf("## MeshFIM geodesics benchmark\n\n%d hardware threads reported by OpenMP.\n", omp_get_num_procs());
-  singleSource(sizes, cgalMax);
-  nearField(nearN, 4);
-  realMesh(std::string(PSSM_SHARED_DATA_DIR) + "/shapeworks/meshes/femur.ply", "femur.ply");
-  table(tableN, 10.0);
-  interpolation(quick ? 32 : 64, 10.0, quick ? 100 : 400, 20);
+  auto want = [&](const char* s) { return ("," + sections + ",").find("," + std::string(s) + ",") != std::string::npos; };
+  if (want("single")) singleSource(sizes, cgalMax);
+  if (want("near")) nearField(nearN, 4);
+  if (want("femur")) realMesh(std::string(PSSM_SHARED_DATA_DIR) + "/shapeworks/meshes/femur.ply", "femur.ply");
+  if (want("table")) table(tableN, 10.0);
+  if (want("interpolation")) interpolation(quick ? 32 : 64, 10.0, quick ? 100 : 400, 20);
   return 0;
 }

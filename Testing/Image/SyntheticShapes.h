@@ -74,15 +74,17 @@ inline Implicit sphere(double cx, double cy, double cz, double r) {
   };
 }
 
-/// Two-slot coffee bean (dissertation ch. 5): a large ellipsoid minus two slot ellipsoids cut from
-/// the top (+z) across the full y extent, leaving a thin floor of `floor` under each slot.
+/// Two-slot coffee bean (after the dissertation's proof-of-concept shapes): a large ellipsoid
+/// (semi-axes A, B, C) with two flat-bottomed slots of half width `slotHalfWidth` centred at
+/// x = +-slotOffset, cut from the top across the full y extent down to z = -C + floor, leaving a thin
+/// floor under each slot.
 inline Implicit twoSlotBean(double A, double B, double C, double slotHalfWidth, double slotOffset, double floor) {
   const Implicit body = ellipsoid(0, 0, 0, A, B, C);
-  // slot ellipsoids centred above the body so they reach down to z = -C + floor
-  const double depth = 2 * C - floor, zc = C;
-  const Implicit s1 = ellipsoid(-slotOffset, 0, zc, slotHalfWidth, 3 * B, depth);
-  const Implicit s2 = ellipsoid(slotOffset, 0, zc, slotHalfWidth, 3 * B, depth);
-  return [=](double x, double y, double z) { return std::max({body(x, y, z), -s1(x, y, z), -s2(x, y, z)}); };
+  const double bottom = -C + floor;
+  auto slot = [=](double x, double z, double xs) { return std::max(std::abs(x - xs) - slotHalfWidth, bottom - z); };
+  return [=](double x, double y, double z) {
+    return std::max({body(x, y, z), -slot(x, z, -slotOffset), -slot(x, z, slotOffset)});
+  };
 }
 
 }  // namespace pssm::test

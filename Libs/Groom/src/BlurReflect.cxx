@@ -19,7 +19,7 @@ const ParameterTable& blurTable() {
         "groom_blur",
         "Gaussian blur of the distance transform. sigma is in physical units, or 'auto': sigma = "
         "auto_fraction x the shape's local feature size (the smallest medial radius inside or outside, i.e. half "
-        "the thinnest wall or narrowest gap), capped at auto_max_voxels voxels. A wall of half thickness t vanishes "
+        "the thinnest wall or narrowest gap, see estimateFeatureSize), capped at auto_max_voxels voxels. A wall of half thickness t vanishes "
         "under blur once sigma > 1.25 t; auto_fraction 0.5 keeps a 2.5x margin. See docs/algorithms/grooming.md.");
     t.add("sigma", ParamType::String, "auto", "Standard deviation (physical units, or voxels with sigma_in_voxels), or auto.");
     t.add("sigma_in_voxels", ParamType::Bool, "false",

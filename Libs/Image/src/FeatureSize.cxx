@@ -5,18 +5,20 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace pssm {
 
 template <unsigned D>
 FeatureSizeEstimate estimateFeatureSize(const FloatImage<D>* distance, double gradientThreshold,
-                                        double minDistanceVoxels) {
+                                        double minDistanceVoxels, std::size_t rank) {
   const auto region = distance->GetLargestPossibleRegion();
   const auto sp = distance->GetSpacing();
   double h = sp[0];
   for (unsigned d = 1; d < D; ++d) h = std::min(h, double(sp[d]));
   FeatureSizeEstimate est;
   est.localFeatureSize = std::numeric_limits<double>::infinity();
+  std::vector<float> medial;  // signed distances of the medial voxels
   itk::ImageRegionConstIteratorWithIndex<FloatImage<D>> it(distance, region);
   for (; !it.IsAtEnd(); ++it) {
     const auto idx = it.GetIndex();
@@ -34,18 +36,19 @@ FeatureSizeEstimate estimateFeatureSize(const FloatImage<D>* distance, double gr
       const double g = (double(distance->GetPixel(a)) - double(distance->GetPixel(b))) / (2 * sp[d]);
       g2 += g * g;
     }
-    if (std::sqrt(g2) < gradientThreshold) {
-      ++est.medialVoxels;
-      if (std::abs(v) < est.localFeatureSize) {
-        est.localFeatureSize = std::abs(v);
-        est.insideMin = v < 0;
-      }
-    }
+    if (std::sqrt(g2) < gradientThreshold) medial.push_back(float(v));
   }
+  est.medialVoxels = medial.size();
+  if (medial.empty()) return est;
+  const std::size_t k = std::min(std::max<std::size_t>(rank, 1), medial.size()) - 1;
+  std::nth_element(medial.begin(), medial.begin() + long(k), medial.end(),
+                   [](float a, float b) { return std::abs(a) < std::abs(b) || (std::abs(a) == std::abs(b) && a < b); });
+  est.localFeatureSize = std::abs(medial[k]);
+  est.insideMin = medial[k] < 0;
   return est;
 }
 
-template FeatureSizeEstimate estimateFeatureSize<2>(const FloatImage<2>*, double, double);
-template FeatureSizeEstimate estimateFeatureSize<3>(const FloatImage<3>*, double, double);
+template FeatureSizeEstimate estimateFeatureSize<2>(const FloatImage<2>*, double, double, std::size_t);
+template FeatureSizeEstimate estimateFeatureSize<3>(const FloatImage<3>*, double, double, std::size_t);
 
 }  // namespace pssm

@@ -17,10 +17,14 @@ struct FeatureSizeEstimate {
 };
 
 /// Medial (ridge) voxels are those whose central-difference gradient magnitude of `distance` is
-/// below `gradientThreshold` (a distance function has |grad| = 1 except on its medial axis), ignoring
-/// the voxels within `minDistanceVoxels` voxels of the surface and the one-voxel image border.
+/// below `gradientThreshold` (a distance function has |grad| = 1 except on its medial axis; across a
+/// wall or gap whose two sides face each other it drops towards 0, at a convex edge of dihedral angle
+/// a it is sin(a/2), so 0.5 ignores edges sharper than 60 degrees), ignoring the voxels within
+/// `minDistanceVoxels` voxels of the surface and the one-voxel image border. The feature size is the
+/// `rank`-th smallest |distance| over the medial voxels, so that a few voxels of noise do not decide it
+/// while any wall or gap covering `rank` medial voxels does.
 template <unsigned D>
-FeatureSizeEstimate estimateFeatureSize(const FloatImage<D>* distance, double gradientThreshold = 0.6,
-                                        double minDistanceVoxels = 0.5);
+FeatureSizeEstimate estimateFeatureSize(const FloatImage<D>* distance, double gradientThreshold = 0.5,
+                                        double minDistanceVoxels = 0.5, std::size_t rank = 8);
 
 }  // namespace pssm

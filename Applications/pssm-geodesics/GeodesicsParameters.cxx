@@ -13,39 +13,39 @@ const ParameterTable& geodesicsParameterTable() {
                      "vertices, surface points or a vertex chain; one field per landmark). Command-line flags override "
                      "these tags.");
     t.add("mode", ParamType::String, "distance",
-          "`distance`: one field from all sources together; `landmarks`: one field per landmark point");
-    t.add("mesh", ParamType::Path, "", "Input triangle mesh (.vtk, .vtp, .ply, .stl, .obj, .off)").input();
+          "`distance`: one field from all sources together; `landmarks`: one field per landmark point.");
+    t.add("mesh", ParamType::Path, "", "Input triangle mesh (.vtk, .vtp, .ply, .stl, .obj, .off).").input();
     t.add("source_vertices", ParamType::IntList, "",
-          "Source vertex indices (0-based); each is a point source (virtual-source update)");
+          "Source vertex indices (0-based); each is a point source (virtual-source update).");
     t.add("source_points", ParamType::Path, "",
-          "Particle file of source points; each is moved to its closest surface point and is a point source")
+          "Particle file of source points; each is moved to its closest surface point and is a point source.")
         .input();
     t.add("curve_vertices", ParamType::IntList, "",
-          "A chain of vertices forming one curve source (planar updates: the front of a curve is a plane wave)");
+          "A chain of vertices forming one curve source (planar updates: the front of a curve is a plane wave).");
     t.add("curve_points", ParamType::Path, "",
           "Particle file of a polyline (3D points in order) forming one curve source: sampled at half an edge "
-          "length, moved onto the surface")
+          "length, moved onto the surface.")
         .input();
     t.add("landmarks", ParamType::Path, "",
           "Particle file of landmarks (mode landmarks): one field `landmark_<k>` per landmark, from its closest "
-          "surface point")
+          "surface point.")
         .input();
     t.add("output", ParamType::Path, "",
-          "Output mesh with the fields as point-data arrays (.vtk or .vtp keep them)");
-    t.add("csv", ParamType::Path, "", "Output CSV: one row per vertex, 17 significant digits");
-    t.add("array_name", ParamType::String, "distance", "Name of the field in mode distance");
+          "Output mesh with the fields as point-data arrays (.vtk or .vtp keep them).");
+    t.add("csv", ParamType::Path, "", "Output CSV: one row per vertex, 17 significant digits.");
+    t.add("array_name", ParamType::String, "distance", "Name of the field in mode distance.");
     t.add("max_distance", ParamType::Double, "0",
-          "Stop distance d_max in mesh units (0 = whole mesh); vertices beyond it are written as inf")
+          "Stop distance d_max in mesh units (0 = whole mesh); vertices beyond it are written as inf.")
         .atLeast(0);
     t.add("local_update", ParamType::String, "virtual_source",
-          "`virtual_source` (accurate for point sources) or `planar` (first-order Hopf-Lax update everywhere)");
-    t.add("tolerance", ParamType::Double, "1e-6", "Convergence tolerance relative to the mean edge length")
+          "`virtual_source` (accurate for point sources) or `planar` (first-order Hopf-Lax update everywhere).");
+    t.add("tolerance", ParamType::Double, "1e-6", "Convergence tolerance relative to the mean edge length.")
         .range(1e-15, 1e-2);
     t.add("speed_array", ParamType::String, "",
-          "Name of a point-data array of the mesh holding the per-vertex speed (> 0); empty = unit speed");
+          "Name of a point-data array of the mesh holding the per-vertex speed (> 0); empty = unit speed.");
     t.add("repair_mesh", ParamType::Bool, "true",
           "Merge duplicate vertices and drop degenerate/duplicate faces before solving (vertex indices then refer "
-          "to the repaired mesh; a summary is logged when anything changed)");
+          "to the repaired mesh; a summary is logged when anything changed).");
     t.addCheck([](const Parameters& p, std::vector<ParseIssue>& issues) {
       const std::string mode = p.getString("mode");
       if (mode != "distance" && mode != "landmarks")

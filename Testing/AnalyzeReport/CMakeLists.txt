@@ -17,3 +17,12 @@ add_test(NAME AnalyzeReport.chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ReportChromiumCheck.sh
           $<TARGET_FILE:pssm-report-fixture> ${CMAKE_CURRENT_BINARY_DIR}/chromium-check)
 set_tests_properties(AnalyzeReport.chromium PROPERTIES LABELS integration TIMEOUT 180)
+
+# The same check on a real report: pssm-analyze on the reference system's 15 ellipsoid particle files.
+if(TARGET pssm-analyze)
+  add_test(NAME AnalyzeReport.chromium_ellipsoid_particles
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ReportChromiumCheck.sh --analyze $<TARGET_FILE:pssm-analyze>
+            ${PROJECT_SOURCE_DIR}/../shared/data/shapeworks/ellipsoid_particles
+            ${CMAKE_CURRENT_BINARY_DIR}/chromium-ellipsoid-particles)
+  set_tests_properties(AnalyzeReport.chromium_ellipsoid_particles PROPERTIES LABELS integration TIMEOUT 300)
+endif()

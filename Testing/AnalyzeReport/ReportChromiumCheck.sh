@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Loads an analysis report in headless Chromium and fails unless it loads cleanly:
-#   ReportChromiumCheck.sh [--generate FIXTURE_EXE] DIR
-# With --generate, FIXTURE_EXE DIR writes the report first. Checks: chromium exits 0, the DOM
+#   ReportChromiumCheck.sh [--generate FIXTURE_EXE | --analyze PSSM_ANALYZE PARTICLE_DIR] DIR
+# With --generate, FIXTURE_EXE DIR writes the report first; with --analyze, pssm-analyze runs on an
+# analysis file listing PARTICLE_DIR/*.particles (point_files only) with --output-dir DIR. Checks: chromium exits 0, the DOM
 # has the report heading, stderr shows no failed resource loads, and (through a checker page that
 # inspects the report in an iframe) every <img> decoded with a non-zero size. A screenshot is
 # left in DIR/../<name>-screenshot.png for people to look at.
@@ -10,6 +11,13 @@ if [ "${1:-}" = "--generate" ]; then
   fixture=$2; dir=$3
   rm -rf "$dir"
   "$fixture" "$dir"
+elif [ "${1:-}" = "--analyze" ]; then
+  analyze=$2; particles=$3; dir=$4
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  xml="$dir.analysis.xml"
+  { echo '<?xml version="1.0" ?>'; echo '<point_files>'; ls "$particles"/*.particles; echo '</point_files>'; } >"$xml"
+  "$analyze" "$xml" --output-dir "$dir"
 else
   dir=$1
 fi

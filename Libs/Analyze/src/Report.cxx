@@ -1,6 +1,7 @@
 #include "pssm/Analyze/Report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -24,12 +25,14 @@ using report::Figures;
 using report::PictureRow;
 
 std::string g4(double v) {
+  if (!std::isfinite(v)) return "n/a";
   char b[40];
   std::snprintf(b, sizeof b, "%.4g", v);
   return b;
 }
 
 std::string pvalue(double p) {
+  if (!std::isfinite(p)) return "n/a";
   char b[40];
   std::snprintf(b, sizeof b, p < 1e-4 ? "%.2e" : "%.4f", p);
   return b;

@@ -62,6 +62,14 @@ TEST_F(GenerateCli, ValidateAcceptsTheDefaultExampleAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "cohort"));
 }
 
+TEST_F(GenerateCli, DumpedParametersReadBackIdentical) {
+  const fs::path d1 = dir_ / "d1.xml", d2 = dir_ / "d2.xml";
+  ASSERT_EQ(run(kExample + " --seed 11 --dump-params " + d1.string()).code, 0);
+  ASSERT_EQ(run(d1.string() + " --dump-params " + d2.string()).code, 0);
+  EXPECT_EQ(slurp(d1), slurp(d2));
+  EXPECT_NE(slurp(d1).find("<seed>11</seed>"), std::string::npos);  // the flag overrides the file
+}
+
 TEST_F(GenerateCli, EveryBadFileExitsTwoNamingFileAndLineAndWritesNothing) {
   int files = 0;
   for (const auto& entry : fs::directory_iterator(kBad)) {

@@ -85,6 +85,7 @@ void MeshFIM::run(const GeodesicSources& sources, const FimOptions& options, Wor
     throw InvalidArgument("MeshFIM: the tolerance and the stop distance must be > 0");
   const double eps = options.tolerance * (meanEdge_ > 0 ? meanEdge_ : 1.0);
   const bool circular = options.update == LocalUpdate::VirtualSource;
+  const double nearField = 10.0 * meanEdge_;  // full re-solves around point sources
   double* T = ws.T.data();
   int* label = ws.label.data();
   uint8_t* state = ws.state.data();
@@ -177,8 +178,10 @@ void MeshFIM::run(const GeodesicSources& sources, const FimOptions& options, Wor
         if (T[v] <= options.stopDistance) {
           // Planar updates on acute (virtual) triangles are causal: a dependent already below v is
           // upwind of it and v cannot lower it, so it is not re-solved (halves the solves). The
-          // circular update is not causal: values from a point source wake every dependent.
-          const double tv = (circular && label[v] >= 0) ? -kInf : T[v];
+          // circular update is not causal: within 10 h of a point source, where the virtual sources
+          // of neighbouring vertices still disagree, every dependent is woken; beyond, the fronts
+          // are consistent and the same skip applies (measured: no change in the errors).
+          const double tv = (circular && label[v] >= 0 && T[v] < nearField) ? -kInf : T[v];
           for (int j = depStart_[v]; j < depStart_[v + 1]; ++j)
             if (T[depIndex_[j]] > tv) tryActivate(depIndex_[j]);
         }

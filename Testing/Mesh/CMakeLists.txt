@@ -34,3 +34,7 @@ pssm_add_gtest(NAME pssmGeodesicsToolTests
   SOURCES GeodesicsToolTest.cxx
   LIBS ParticleSSM::Mesh ParticleSSM::IO pssmMeshTestShapes
   LABEL integration)
+add_dependencies(pssmGeodesicsToolTests pssm-geodesics)
+if(TARGET pssm-generate)
+  add_dependencies(pssmGeodesicsToolTests pssm-generate)  # the coffee-bean test runs it when present
+endif()

@@ -70,9 +70,15 @@ TEST(GroupStatistics, LocalisedDifferenceIsFoundAndSigned) {
   EXPECT_NEAR(c.ldaDirection.norm(), 1.0, 1e-12);
   // The mean surface is reconstructed from an icosphere, so outward normals exist and the pushed
   // particles move outwards.
-  if (c.normalDisplacement.size() > 0) {
-    for (int j = 0; j < 10; ++j) EXPECT_GT(c.normalDisplacement(j), 0.3) << j;
+  ASSERT_EQ(a.meanNormals.rows(), 60);
+  ASSERT_EQ(c.normalDisplacement.size(), 60);
+  for (int j = 0; j < 60; ++j) {
+    // The normal of the sphere at particle j is its radial direction.
+    const Eigen::RowVector3d radial = a.toPoints(a.mean).row(j).normalized();
+    EXPECT_GT(a.meanNormals.row(j).dot(radial), 0.98) << j;
   }
+  for (int j = 0; j < 10; ++j) EXPECT_NEAR(c.normalDisplacement(j), 0.5, 0.15) << j;
+  for (int j = 10; j < 60; ++j) EXPECT_NEAR(c.normalDisplacement(j), 0.0, 0.15) << j;
 }
 
 TEST(GroupStatistics, NormalsAtNearestVerticesOfATetrahedron) {

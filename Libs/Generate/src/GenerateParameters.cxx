@@ -36,8 +36,8 @@ void addGeneral(ParameterTable& t) {
         "cohort plus <padding>.")
       .range(2, 100000);
   t.add("origin", PT::DoubleList, "",
-        "World position of the first voxel centre, one value per axis; empty = the grid is centred on the "
-        "cohort (automatic size) or on <center>.");
+        "World position of the first voxel centre, one value per axis; empty = automatic (with <size> empty: "
+        "voxel corners on the lattice through <center>, covering the cohort; with <size>: centred on <center>).");
   t.add("center", PT::DoubleList, "", "World position of each shape's centre, one value per axis; empty = 0.");
   t.add("padding", PT::Int, "4", "Voxels added on each side of the cohort's bounding box when <size> is empty.")
       .range(0, 1000);

@@ -59,6 +59,17 @@ TEST(ImplicitSurfaceDomain, InterpolatesTheAnalyticDistanceAndItsGradient) {
   }
 }
 
+TEST(ImplicitSurfaceDomain, InterpolatesEveryVoxelExactly) {
+  // An interpolating spline: value() at a voxel centre is the voxel's value, borders included.
+  std::mt19937_64 rng(9);
+  ScalarGrid<2> g = ScalarGrid<2>::sample({9, 7}, PointD<2>(0.5, 2), PointD<2>(-1, 3),
+                                          [&](const PointD<2>& x) { return x(0) - 1 + uniform(rng); });
+  const ImplicitSurfaceDomain<2> dom(g);
+  for (int j = 0; j < 7; ++j)
+    for (int i = 0; i < 9; ++i)
+      EXPECT_NEAR(dom.value(g.physicalPoint({i, j})), g.values[g.linearIndex({i, j})], 1e-5);
+}
+
 TEST(ImplicitSurfaceDomain, ProjectionLandsOnTheAnalyticSphere) {
   std::mt19937_64 rng(4);
   for (double h : {1.0, 0.7}) {

@@ -110,6 +110,31 @@ ScalarGrid<D> bsplineCoefficients(const ScalarGrid<D>& dt, double sigma = 0) {
   return c;
 }
 
+/// The interpolated values at the voxels: the coefficients filtered by the cubic B-spline's
+/// integer samples (1, 4, 1)/6 along every axis (mirror boundary, as the decomposition).
+template <unsigned D>
+ScalarGrid<D> splineValuesAtVoxels(const ScalarGrid<D>& coeff) {
+  ScalarGrid<D> cur = coeff;
+  std::vector<double> line;
+  for (unsigned a = 0; a < D; ++a) {
+    std::size_t inner = 1;
+    for (unsigned b = 0; b < a; ++b) inner *= std::size_t(cur.size[b]);
+    const std::size_t n = std::size_t(cur.size[a]);
+    const std::size_t outer = cur.voxelCount() / (inner * n);
+    line.resize(n);
+    for (std::size_t o = 0; o < outer; ++o)
+      for (std::size_t i = 0; i < inner; ++i) {
+        float* v = cur.values.data() + o * inner * n + i;
+        for (std::size_t k = 0; k < n; ++k) line[k] = v[k * inner];
+        for (std::size_t k = 0; k < n; ++k) {
+          const double l = line[k > 0 ? k - 1 : 1], r = line[k + 1 < n ? k + 1 : n - 2];
+          v[k * inner] = float((l + 4 * line[k] + r) / 6);
+        }
+      }
+  }
+  return cur;
+}
+
 /// Cubic B-spline weights (and first/second derivatives) of the 4 coefficients around t in [0,1).
 struct Weights {
   double w[3][4];  // [derivative order][tap]
@@ -283,17 +308,15 @@ void ImplicitSurfaceDomain<D>::initialize(const ScalarGrid<D>& dt, const std::st
   geometry_ = dt;
   geometry_.values.clear();
   geometry_.values.shrink_to_fit();
-  ScalarGrid<D> padded = padLinearly(dt, kPad);
-  coeff_ = bsplineCoefficients<D>(padded);
-  if (options_.curvatureSmoothing > 0) paddedDt_ = std::move(padded);
+  coeff_ = bsplineCoefficients<D>(padLinearly(dt, kPad));
 }
 
 template <unsigned D>
 const ScalarGrid<D>& ImplicitSurfaceDomain<D>::curvatureCoefficients() const {
   if (!(options_.curvatureSmoothing > 0)) return coeff_;
   std::call_once(curvOnce_, [this] {
-    curvCoeff_ = bsplineCoefficients<D>(paddedDt_, options_.curvatureSmoothing * minSpacing_);
-    paddedDt_ = ScalarGrid<D>();
+    curvCoeff_ = bsplineCoefficients<D>(splineValuesAtVoxels(coeff_),
+                                        options_.curvatureSmoothing * minSpacing_);
   });
   return curvCoeff_;
 }

@@ -90,10 +90,10 @@ private:
   ImplicitDomainOptions options_;
   ScalarGrid<D> geometry_;       // input image geometry, no values
   ScalarGrid<D> coeff_;          // cubic B-spline coefficients of the padded DT
-  // Smoothed spline for curvatures, built once on first use from the kept padded DT.
+  // Smoothed spline for curvatures, built once on first use from the DT values, which are
+  // recovered exactly from coeff_ (no second copy of the image is kept).
   const ScalarGrid<D>& curvatureCoefficients() const;
   mutable std::once_flag curvOnce_;
-  mutable ScalarGrid<D> paddedDt_;   // released after curvCoeff_ is built
   mutable ScalarGrid<D> curvCoeff_;
   MatrixD<D> indexFromPhysical_; // u = indexFromPhysical_ * (x - origin)
   Point lower_, upper_;

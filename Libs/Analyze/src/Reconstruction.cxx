@@ -283,31 +283,32 @@ SurfaceReconstructor::SurfaceReconstructor(const AnalysisResults& r, const Recon
       DomainWarp& w = warper.domains[d];
       const std::string meshFile = r.meshFiles[size_t(s) * domains + d];
       double off = 0.0, tol = 0.0;
-      if (!onSurface(w.source, w.surface, off, tol)) {
-        // World particles with a groomed (local-frame) mesh: the optimizer's sibling
-        // "<stem>_local.particles" lies on that mesh, and the spline (affine part included) then
-        // carries the mesh from the local frame into the world frame of the shapes.
-        const std::string local = localParticleSibling(r, size_t(s) * domains + d);
+      const bool worldOn = onSurface(w.source, w.surface, off, tol);
+      // Groomed meshes are in the groomed (local) frame, world particles after Procrustes: the
+      // optimizer's sibling "<stem>_local.particles" lies on that mesh, and the spline (affine part
+      // included) then carries the mesh into the world frame of the shapes. Used whenever it exists
+      // and fits the mesh better than the world particles.
+      const std::string local = localParticleSibling(r, size_t(s) * domains + d);
+      bool usedLocal = false;
+      if (!local.empty()) {
+        const PointMatrix lp = readParticles(local, 3);
         double offLocal = 0.0, tolLocal = 0.0;
-        bool usedLocal = false;
-        if (!local.empty()) {
-          const PointMatrix lp = readParticles(local, 3);
-          if (lp.rows() == w.source.rows() && onSurface(lp, w.surface, offLocal, tolLocal)) {
-            w.source = lp;
-            usedLocal = true;
-            I.note += "; its local particles " + fs::path(local).filename().string() +
-                      " map the mesh into the frame of the world particles";
-          }
+        if (lp.rows() == w.source.rows() && onSurface(lp, w.surface, offLocal, tolLocal) &&
+            (!worldOn || offLocal < off)) {
+          w.source = lp;
+          usedLocal = true;
+          I.note += "; its local particles " + fs::path(local).filename().string() +
+                    " map the mesh into the frame of the world particles";
         }
-        if (!usedLocal) {
-          std::ostringstream msg;
-          msg << "the particles of subject " << name << " lie a median " << off << " away from its mesh " << meshFile
-              << " (tolerance " << tol << ") and no matching _local.particles file lies on it: mesh and particles are "
-              << "in different coordinate frames: no surfaces";
-          I.note = msg.str();
-          warper.domains.clear();
-          return;
-        }
+      }
+      if (!worldOn && !usedLocal) {
+        std::ostringstream msg;
+        msg << "the particles of subject " << name << " lie a median " << off << " away from its mesh " << meshFile
+            << " (tolerance " << tol << ") and no matching _local.particles file lies on it: mesh and particles are "
+            << "in different coordinate frames: no surfaces";
+        I.note = msg.str();
+        warper.domains.clear();
+        return;
       }
     }
   } else {

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -53,16 +52,27 @@ struct Expectation {
   std::string fragment;
 };
 
+// The text after "key:" up to the end of its line (or a closing "-->"), trimmed; "" when absent.
+std::string field(const std::string& text, const std::string& key) {
+  const size_t at = text.find(key + ":");
+  if (at == std::string::npos) return "";
+  const size_t begin = text.find_first_not_of(" \t", at + key.size() + 1);
+  size_t end = std::min(text.find('\n', begin), text.find("-->", begin));
+  if (end == std::string::npos) end = text.size();
+  std::string v = text.substr(begin, end - begin);
+  return v.substr(0, v.find_last_not_of(" \t\r") + 1);
+}
+
 Expectation readExpectation(const fs::path& file) {
   std::ifstream in(file);
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
   Expectation x;
-  std::smatch m;
-  if (std::regex_search(text, m, std::regex(R"(expect-line:\s*(\d+))"))) x.line = std::stoi(m[1]);
-  if (std::regex_search(text, m, std::regex(R"(expect-issues:\s*(\d+))"))) x.issues = std::stoi(m[1]);
-  if (std::regex_search(text, m, std::regex(R"(expect:\s*(.*?)\s*(-->)?\n)"))) x.fragment = m[1];
+  const std::string line = field(text, "expect-line"), issues = field(text, "expect-issues");
+  if (!line.empty()) x.line = std::stoi(line);
+  if (!issues.empty()) x.issues = std::stoi(issues);
+  x.fragment = field(text, "expect");
   return x;
 }
 

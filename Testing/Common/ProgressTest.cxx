@@ -14,27 +14,10 @@
 namespace pssm {
 
 namespace {
-// Redirects the stderr file descriptor into a file for the lifetime of the object; the file is
-// not a terminal, which is exactly the case the plain-line style is for.
-class StderrCapture {
+// stderr redirected into a file: not a terminal, which is the case the plain-line style is for.
+class StderrCapture : public test::OutputCapture {
 public:
-  explicit StderrCapture(std::string path) : path_(std::move(path)) {
-    std::fflush(stderr);
-    saved_ = ::dup(fileno(stderr));
-    std::FILE* f = std::fopen(path_.c_str(), "w");
-    ::dup2(fileno(f), fileno(stderr));
-    std::fclose(f);
-  }
-  std::string finish() {
-    std::fflush(stderr);
-    ::dup2(saved_, fileno(stderr));
-    ::close(saved_);
-    return test::readAll(path_);
-  }
-
-private:
-  std::string path_;
-  int saved_ = -1;
+  explicit StderrCapture(std::string path) : OutputCapture(stderr, std::move(path)) {}
 };
 
 std::vector<std::string> lines(const std::string& s) {

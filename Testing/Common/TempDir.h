@@ -1,11 +1,13 @@
 #pragma once
-// A fresh folder for one test under the build tree, removed afterwards (shared by the
-// Common and IO tests).
+// Test helpers shared by the Common and IO tests: a fresh folder per test under the build tree
+// (removed afterwards), whole-file reading and stdout/stderr capture.
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -54,5 +56,39 @@ inline std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
+
+/// Redirects a standard stream's file descriptor (stdout or stderr) into a file for the lifetime
+/// of the object; finish() restores it and returns what was written. The file is not a terminal.
+class OutputCapture {
+public:
+  OutputCapture(std::FILE* stream, std::string path) : stream_(stream), path_(std::move(path)) {
+    std::fflush(stream_);
+    std::cout.flush();
+    std::cerr.flush();
+    saved_ = ::dup(fileno(stream_));
+    std::FILE* f = std::fopen(path_.c_str(), "w");
+    ::dup2(fileno(f), fileno(stream_));
+    std::fclose(f);
+  }
+  ~OutputCapture() {
+    if (saved_ >= 0) finish();
+  }
+  OutputCapture(const OutputCapture&) = delete;
+  OutputCapture& operator=(const OutputCapture&) = delete;
+  std::string finish() {
+    std::fflush(stream_);
+    std::cout.flush();
+    std::cerr.flush();
+    ::dup2(saved_, fileno(stream_));
+    ::close(saved_);
+    saved_ = -1;
+    return readAll(path_);
+  }
+
+private:
+  std::FILE* stream_;
+  std::string path_;
+  int saved_ = -1;
+};
 
 }  // namespace pssm::test

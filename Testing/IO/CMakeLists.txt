@@ -11,3 +11,12 @@ pssm_add_gtest(NAME pssmIODataTests
   LIBS ParticleSSM::IO
   LABEL integration)
 target_include_directories(pssmIODataTests PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Common)
+
+# The command-line frame of the executables (Applications/ToolSupport).
+if(TARGET pssmToolSupport)
+  pssm_add_gtest(NAME pssmToolSupportTests
+    SOURCES ToolMainTest.cxx
+    LIBS pssmToolSupport
+    LABEL unit)
+  target_include_directories(pssmToolSupportTests PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Common)
+endif()

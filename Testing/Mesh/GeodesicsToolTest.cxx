@@ -133,6 +133,24 @@ TEST_F(GeodesicsTool, TwoSlotCoffeeBeanFromPssmGenerate) {
   }
 }
 
+TEST_F(GeodesicsTool, SpeedArrayScalesDistances) {
+  TriangleMesh m = mesh_;
+  m.pointData["speed"] = Eigen::VectorXd::Constant(m.numVertices(), 4.0);
+  const std::string path = (dir_ / "speed.vtk").string(), a = (dir_ / "a.csv").string(), b = (dir_ / "b.csv").string();
+  writeMesh(path, m);
+  ASSERT_EQ(run("distance --mesh " + path + " --source-vertices 7 --csv " + a), 0);
+  ASSERT_EQ(run("distance --mesh " + path + " --source-vertices 7 --speed-array speed --csv " + b), 0);
+  const auto ra = lines(a), rb = lines(b);
+  ASSERT_EQ(ra.size(), rb.size());
+  for (size_t i = 1; i < ra.size(); ++i) {
+    const double da = std::stod(ra[i].substr(ra[i].find(',') + 1)), db = std::stod(rb[i].substr(rb[i].find(',') + 1));
+    EXPECT_NEAR(db, da / 4, 1e-6 * da);
+  }
+  std::string err;
+  EXPECT_EQ(run("distance --mesh " + path + " --source-vertices 7 --speed-array nope --csv " + b, &err), 2);
+  EXPECT_NE(err.find("no one-component point-data array named 'nope'"), std::string::npos) << err;
+}
+
 TEST_F(GeodesicsTool, XmlParametersAndStopDistance) {
   const std::string xml = (dir_ / "geo.xml").string(), csv = (dir_ / "x.csv").string();
   std::ofstream(xml) << "<mesh>sphere.vtk</mesh>\n<source_vertices>0</source_vertices>\n<csv>x.csv</csv>\n"

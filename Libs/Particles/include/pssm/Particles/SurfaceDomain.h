@@ -77,8 +77,9 @@ public:
 
   /// Move a surface particle by `step` (new = x + step, then projected): the step is first cut by
   /// the constraint limiter (never crossing a boundary), then by clampStep (never leaving the
-  /// image or band); the projected result must be valid, otherwise the particle stays at x with
-  /// status Rejected. Never throws for numerical reasons.
+  /// image or band); the projected result must be valid, else the step is halved (at most 4
+  /// tries) and finally the particle stays at x with status Rejected. Never throws for numerical
+  /// reasons. Constraints and positions are both in the domain's local coordinates.
   StepResult<D> move(const Point& x, const Point& step) const;
 
 private:

@@ -15,7 +15,7 @@ pssm_target_warnings(pssm-report-fixture)
 # The report loads in headless Chromium without errors and every resource it references exists.
 add_test(NAME AnalyzeReport.chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ReportChromiumCheck.sh
-          $<TARGET_FILE:pssm-report-fixture> ${CMAKE_CURRENT_BINARY_DIR}/chromium-check)
+          --generate $<TARGET_FILE:pssm-report-fixture> ${CMAKE_CURRENT_BINARY_DIR}/chromium-check)
 set_tests_properties(AnalyzeReport.chromium PROPERTIES LABELS integration TIMEOUT 180)
 
 # The same check on a real report: pssm-analyze on the reference system's 15 ellipsoid particle files.

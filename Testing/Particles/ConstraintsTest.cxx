@@ -138,3 +138,22 @@ TEST(Constraints, RandomWalkOnConstrainedSphereNeverViolates) {
   }
   EXPECT_GT(moved, 2500);
 }
+
+TEST(Constraints, TwoDimensionalLineAndCircle) {
+  // 2D: a line keeps y >= 2 of a circle of radius 10, a circle of radius 2 cuts a hole at the top.
+  const auto dom = sphereDomain<2>(PointD<2>::Zero(), 10, 32, 1.0);
+  ConstraintSet<2> cs;
+  cs.planes.push_back(PlaneConstraint<2>::fromPointNormal({0, 2}, {0, 1}));
+  cs.spheres.push_back(SphereConstraint<2>::fromSignedRadius({0, 10}, 2.0));
+  dom->setConstraints(cs);
+  std::mt19937_64 rng(4);
+  PointD<2> x = dom->firstParticle();
+  ASSERT_TRUE(dom->isValid(x));
+  for (int it = 0; it < 3000; ++it) {
+    const PointD<2> step = dom->projectToTangent(x, 4 * (uniform(rng) - 0.5) * randomUnit<2>(rng));
+    x = dom->move(x, step).position;
+    ASSERT_GE(x(1), 2.0);
+    ASSERT_GE((x - PointD<2>(0, 10)).norm(), 2.0);
+    ASSERT_LT(std::abs(x.norm() - 10), 2e-3);
+  }
+}

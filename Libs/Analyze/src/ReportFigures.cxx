@@ -180,7 +180,9 @@ void makePictures(const AnalysisResults& r, const ReconstructedSurfaces& s, cons
     auto it = s.mean.pointData.find(key);
     if (it == s.mean.pointData.end()) continue;
     PictureRow row;
-    row.title = "Mode " + std::to_string(k + 1) + " at " + (o.pictureSigma == 2.0 ? std::string("±2σ") : "±" + std::to_string(o.pictureSigma) + "σ");
+    char sigmaText[32];
+    std::snprintf(sigmaText, sizeof sigmaText, "±%gσ", o.pictureSigma);
+    row.title = "Mode " + std::to_string(k + 1) + " at " + sigmaText;
     row.scaleLabel = "displacement along the mean surface normal (outward red, inward blue)";
     double range = 0.0;
     std::vector<TriangleMesh> samples;

@@ -42,6 +42,12 @@ const std::string kSchedule =
     "<iterations_per_split>150</iterations_per_split>\n<optimization_iterations>400</optimization_iterations>\n"
     "<starting_regularization>10</starting_regularization>\n<ending_regularization>0.1</ending_regularization>\n"
     "<relative_weighting>10</relative_weighting>\n<procrustes_interval>10</procrustes_interval>\n";
+// Box-bump 3D: a weaker correspondence weight and a longer optimization (with weight 10 the
+// particles leave the bump, whose position is the one mode, and the first mode falls to ~20%).
+const std::string kBoxBump3DSchedule =
+    "<iterations_per_split>150</iterations_per_split>\n<optimization_iterations>1000</optimization_iterations>\n"
+    "<starting_regularization>10</starting_regularization>\n<ending_regularization>0.1</ending_regularization>\n"
+    "<relative_weighting>1</relative_weighting>\n<procrustes_interval>10</procrustes_interval>\n";
 }  // namespace
 
 TEST(Cohorts, TwentyEllipsoidsThreeModesAndCorrespondenceError) {
@@ -86,10 +92,7 @@ TEST(Cohorts, TwentyEllipsoidsThreeModesAndCorrespondenceError) {
   EXPECT_GT(f3, 0.99);
 }
 
-// NOT MET (measured 2026-12-13 with this schedule): box-bump 3D first mode 15% and 2D 59% of the
-// variance, target > 90%. The bump's translation is a sliding mode the 400-iteration schedule does
-// not find; disabled so the slow suite stays meaningful. Run with --gtest_also_run_disabled_tests.
-TEST(Cohorts, DISABLED_BoxBump3DOneDominantMode) {
+TEST(Cohorts, BoxBump3DOneDominantMode) {
   const std::string dir = freshDirectory("boxbump3");
   std::vector<std::string> inputs;
   for (int i = 0; i < 10; ++i) {
@@ -103,16 +106,13 @@ TEST(Cohorts, DISABLED_BoxBump3DOneDominantMode) {
       return smoothUnion(box, bump, 1.0);
     });
   }
-  const RunSummary s = runXml(dir, inputs, "<number_of_particles>128</number_of_particles>\n" + kSchedule);
+  const RunSummary s = runXml(dir, inputs, "<number_of_particles>128</number_of_particles>\n" + kBoxBump3DSchedule);
   const Vector ev = pcaEigenvalues(s.worldFiles);
   std::cout << "[measure] box-bump 3D (10 shapes x 128): first mode " << 100 * varianceFraction(ev, 1) << "% of variance\n";
   EXPECT_GT(varianceFraction(ev, 1), 0.90);
 }
 
-// NOT MET (measured 2026-12-13 with this schedule): box-bump 3D first mode 15% and 2D 59% of the
-// variance, target > 90%. The bump's translation is a sliding mode the 400-iteration schedule does
-// not find; disabled so the slow suite stays meaningful. Run with --gtest_also_run_disabled_tests.
-TEST(Cohorts, DISABLED_BoxBump2DOneDominantMode) {
+TEST(Cohorts, BoxBump2DOneDominantMode) {
   const std::string dir = freshDirectory("boxbump2");
   std::vector<std::string> inputs;
   for (int i = 0; i < 10; ++i) {

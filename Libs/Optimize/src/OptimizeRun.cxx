@@ -11,6 +11,7 @@
 #include "pssm/IO/ImageIO.h"
 #include "pssm/IO/ParticleFile.h"
 #include "pssm/Optimize/Checkpoint.h"
+#include "pssm/Optimize/ConsensusSplit.h"
 #include "pssm/Particles/ImplicitSurfaceDomain.h"
 
 namespace fs = std::filesystem;
@@ -285,9 +286,7 @@ RunSummary Run<D>::execute() {
         const int count = std::size_t(d) < ph.split.size() ? ph.split[std::size_t(d)] : 0;
         if (count <= 0) continue;
         const int n = system_->numParticles(d);
-        SplitOptions so;
-        so.seed = s_.randomSeed;
-        const SplitReport rep = system_->split(d, count, so);
+        const SplitReport rep = consensusSplit<D>(*system_, d, count, s_.randomSeed);
         if (rep.fallbacks > 0) log::info("split " + std::to_string(ph.splitRound) + ": " + std::to_string(rep.fallbacks) +
                                          " new particles needed a fallback placement");
         auto& st = optimizer_->state();

@@ -1,0 +1,91 @@
+#include "pssm/Optimize/ConsensusSplit.h"
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "pssm/Common/Exceptions.h"
+
+namespace pssm {
+
+namespace {
+template <unsigned D>
+MatrixD<D> rotationOf(const TransformD<D>& T) {
+  const MatrixD<D> A = T.template topLeftCorner<int(D), int(D)>();
+  const double s = std::pow(std::abs(A.determinant()), 1.0 / double(D));
+  return s > 0 ? MatrixD<D>(A / s) : MatrixD<D>::Identity();
+}
+
+/// v made tangent to the unit normal n and normalized; any unit tangent when v is along n.
+template <unsigned D>
+PointD<D> tangentPart(const PointD<D>& v, const PointD<D>& n) {
+  PointD<D> t = v - v.dot(n) * n;
+  if (t.norm() < 1e-9) {
+    PointD<D> e = PointD<D>::Zero();
+    Eigen::Index k;
+    n.cwiseAbs().minCoeff(&k);
+    e[k] = 1;
+    t = e - e.dot(n) * n;
+  }
+  return t.normalized();
+}
+}  // namespace
+
+template <unsigned D>
+SplitReport consensusSplit(ParticleSystem<D>& system, int d, int count, std::uint64_t seed, double offsetFactor) {
+  const int n = system.numParticles(d), N = system.numShapes();
+  if (count < 1 || count > n)
+    throw InvalidArgument("split: cannot split " + std::to_string(count) + " of " + std::to_string(n) + " particles");
+  std::vector<MatrixD<D>> rot(static_cast<std::size_t>(N));
+  for (int s = 0; s < N; ++s) rot[std::size_t(s)] = rotationOf<D>(system.localToWorld(s));
+  std::vector<PositionsD<D>> all(static_cast<std::size_t>(system.numDomains()));
+  for (int dom = 0; dom < system.numDomains(); ++dom) all[std::size_t(dom)] = system.localPositions(dom);
+  SplitReport report;
+  report.added = count;
+  for (int s = 0; s < N; ++s) all[std::size_t(system.domainIndex(s, d))].conservativeResize(n + count, Eigen::NoChange);
+  for (int j = 0; j < count; ++j) {
+    PointD<D> meanNormal = PointD<D>::Zero();
+    for (int s = 0; s < N; ++s) {
+      const int dom = system.domainIndex(s, d);
+      meanNormal += rot[std::size_t(s)] * system.domain(dom).normal(system.localPosition(dom, j));
+    }
+    const PointD<D> random = ParticleSystem<D>::splitDirection(seed, d, n + j);
+    const PointD<D> worldTangent =
+        meanNormal.norm() > 1e-9 ? tangentPart<D>(random, meanNormal.normalized()) : random.normalized();
+    for (int s = 0; s < N; ++s) {
+      const int dom = system.domainIndex(s, d);
+      const auto& domain = system.domain(dom);
+      const PointD<D> parent = system.localPosition(dom, j);
+      const PointD<D> t = tangentPart<D>(rot[std::size_t(s)].transpose() * worldTangent, domain.normal(parent));
+      const double eps = offsetFactor * domain.spacing();
+      PointD<D> child = parent + eps * t;
+      if (!system.isDomainFixed(dom)) {
+        int used = -1;
+        for (int k = 0; k < 12 && used < 0; ++k) {
+          const double off = (k < 6 ? eps : -eps) * std::ldexp(1.0, -(k % 6));
+          PointD<D> y;
+          if (domain.tryProject(parent + off * t, y) && domain.isValid(y) && y != parent) {
+            child = y;
+            used = k;
+          }
+        }
+        if (used < 0) child = domain.move(parent, eps * t).position;
+        if (used != 0) ++report.fallbacks;
+      }
+      all[std::size_t(dom)].row(n + j) = child.transpose();
+    }
+  }
+  std::vector<std::vector<bool>> fixedFlags(all.size());
+  for (int dom = 0; dom < system.numDomains(); ++dom)
+    for (int i = 0; i < system.numParticles(system.typeOf(dom)); ++i)
+      fixedFlags[std::size_t(dom)].push_back(system.isParticleFixed(dom, i));
+  system.setAllLocalPositions(all, /*project=*/false);  // children are projected above
+  for (int dom = 0; dom < system.numDomains(); ++dom)
+    for (std::size_t i = 0; i < fixedFlags[std::size_t(dom)].size(); ++i)
+      if (fixedFlags[std::size_t(dom)][i]) system.setParticleFixed(dom, int(i), true);
+  return report;
+}
+
+template SplitReport consensusSplit<2>(ParticleSystem<2>&, int, int, std::uint64_t, double);
+template SplitReport consensusSplit<3>(ParticleSystem<3>&, int, int, std::uint64_t, double);
+
+}  // namespace pssm

@@ -12,3 +12,11 @@ pssm_add_gtest(NAME pssmGroomRealDataTests SOURCES GroomRealDataTest.cxx LIBS Pa
 pssm_link_itk(pssmGroomRealDataTests)
 target_include_directories(pssmGroomRealDataTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Image)
 add_dependencies(pssmGroomRealDataTests pssm-groom)
+
+# End to end from pssm-generate cohorts (when that tool is part of the build).
+if(TARGET pssm-generate)
+  pssm_add_gtest(NAME pssmGroomGenerateTests SOURCES GroomGenerateTest.cxx LIBS ParticleSSM::Groom LABEL integration)
+  pssm_link_itk(pssmGroomGenerateTests)
+  target_include_directories(pssmGroomGenerateTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Image)
+  add_dependencies(pssmGroomGenerateTests pssm-groom pssm-generate)
+endif()

@@ -1,5 +1,6 @@
 // Done-when measurements on the reference system's real segmentations (LABEL slow):
-// the 30 unprepped ellipsoids (native pipeline, in process) and the 10 tori (torus.groom.xml
+// the 30 unprepped ellipsoids (native pipeline, in process; they hold soft values in [0, 1], so
+// they are thresholded at 0.5) and the 10 tori (torus.groom.xml
 // unchanged, through the CLI, on a copy). Numbers are printed for docs/algorithms/grooming.md.
 #include <cstdlib>
 #include <fstream>
@@ -24,7 +25,9 @@ std::string bytes(const std::string& path) {
 }
 
 /// Checks every groomed output against the antialiased input; returns the worst deviation (voxels).
-double checkCohort(const groom::GroomResult& result, int iterations, double rms, const std::string& label) {
+/// `threshold` < 0: the inputs are 0/1 binaries; else foreground = value > threshold.
+double checkCohort(const groom::GroomResult& result, int iterations, double rms, double threshold,
+                   const std::string& label) {
   ImageGrid<3> first;
   double worst = 0, meanSum = 0, worstVolume = 0;
   for (std::size_t i = 0; i < result.subjects.size(); ++i) {
@@ -35,7 +38,8 @@ double checkCohort(const groom::GroomResult& result, int iterations, double rms,
     const auto g = gridOf<3>(dt.GetPointer());
     if (i == 0) first = g;
     EXPECT_TRUE(g == first) << r.name << ": not on the cohort grid";
-    auto input = selectLabel<3>(readImage<3>(r.input).GetPointer(), 1.0f);
+    auto raw = readImage<3>(r.input);
+    auto input = threshold < 0 ? selectLabel<3>(raw.GetPointer(), 1.0f) : thresholdAbove<3>(raw.GetPointer(), float(threshold));
     auto reference = antialias<3>(input.GetPointer(), iterations, rms);
     const Deviation d = boundaryDeviation(dt.GetPointer(), readTransformText(r.transformPath), reference.GetPointer(), 1.0);
     EXPECT_EQ(d.outside, 0u) << r.name;
@@ -59,14 +63,14 @@ TEST(GroomRealData, ThirtyUnpreppedEllipsoids) {
   ASSERT_TRUE(fs::is_directory(folder)) << folder;
   TempDir dir("ellipsoids");
   std::ofstream(dir.file("g.xml")) << "<groom>\n<input_dir>" << folder << "</input_dir>\n<output_dir>out</output_dir>\n"
-                                   << "<steps>\n<isolate/>\n<fill_holes/>\n<center/>\n<crop><pad>5</pad></crop>\n"
+                                   << "<steps>\n<binarize><threshold>0.5</threshold></binarize>\n<isolate/>\n<fill_holes/>\n<center/>\n<crop><pad>5</pad></crop>\n"
                                    << "<antialias/>\n<distance/>\n<blur><sigma>auto</sigma></blur>\n"
                                    << "<surface><target_vertices>3000</target_vertices></surface>\n</steps>\n</groom>\n";
   groom::GroomSetup s = groom::loadNativeGroom(dir.file("g.xml"));
   ASSERT_EQ(s.job.inputs.size(), 30u);
   const auto result = s.pipeline.run(s.job);
   EXPECT_EQ(result.failed(), 0u);
-  checkCohort(result, 50, 0.01, "ellipsoids");
+  checkCohort(result, 50, 0.01, 0.5, "ellipsoids");
 }
 
 TEST(GroomRealData, TorusGroomFileRunsUnchanged) {
@@ -102,5 +106,5 @@ TEST(GroomRealData, TorusGroomFileRunsUnchanged) {
     result.subjects.push_back(r);
   }
   ASSERT_EQ(result.subjects.size(), 10u);
-  checkCohort(result, 100, 0.0, "tori");
+  checkCohort(result, 100, 0.0, -1, "tori");
 }

@@ -159,11 +159,11 @@ TEST(GroomBlur, AutoSigmaKeepsTheTwoSlotBeanInOnePieceWithoutHoles) {
   // floors about 3 voxels thick under slots 8 wide (the dissertation's mean slot width)
   const Implicit bean = twoSlotBean(30, 14, 12, 4, 8, 4);
   GroomJob job = writeCohort(dir, {{grid({-32, -18, -16}, {1, 1, 1}, {65, 37, 33}), bean}});
-  auto runWith = [&](const std::string& sigma, const std::string& preserve = "true") {
+  auto runWith = [&](const std::string& sigma, const std::string& preserve = "true", const std::string& maxShift = "0.45") {
     Pipeline p;
     p.add(step("antialias"));
     p.add(step("distance"));
-    p.add(step("blur", {{"sigma", sigma}, {"preserve_volume", preserve}}));
+    p.add(step("blur", {{"sigma", sigma}, {"preserve_volume", preserve}, {"max_shift_voxels", maxShift}}));
     p.add(step("surface"));
     const auto result = p.run(job);
     EXPECT_EQ(result.failed(), 0u);
@@ -179,7 +179,7 @@ TEST(GroomBlur, AutoSigmaKeepsTheTwoSlotBeanInOnePieceWithoutHoles) {
   EXPECT_EQ(outside, 1u);
   // the control: a fixed sigma of 3 voxels (plain blur, as the reference system does it) dissolves
   // the thin floors under the slots
-  const auto [insideBig, eulerBig, outsideBig] = runWith("3", "false");
+  const auto [insideBig, eulerBig, outsideBig] = runWith("3", "false", "0");
   EXPECT_TRUE(insideBig != 1u || eulerBig != 2) << insideBig << " " << eulerBig << " " << outsideBig;
   (void)outsideBig;
 }

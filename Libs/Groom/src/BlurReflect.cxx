@@ -31,6 +31,11 @@ const ParameterTable& blurTable() {
     t.add("preserve_volume", ParamType::Bool, "true",
           "Shift the blurred function by the constant that restores the interior volume before the blur (a "
           "blurred distance function shrinks convex parts by about sigma^2 x mean curvature).");
+    t.add("max_shift_voxels", ParamType::Double, "0.45",
+          "Limit the change of every voxel's value to this many voxels (of the smallest spacing), so the "
+          "surface moves at most this far from the unblurred one: the blur removes ripples below that size "
+          "but cannot move walls or open holes. 0 = no limit (the reference system's plain blur).")
+        .range(0, 1000);
     t.addCheck([](const Parameters& p, std::vector<ParseIssue>& issues) {
       const std::string s = p.getString("sigma");
       double v = 0;
@@ -48,7 +53,7 @@ public:
   explicit BlurStep(const Parameters& p)
       : automatic_(p.getString("sigma") == "auto"), inVoxels_(p.getBool("sigma_in_voxels")),
         fraction_(p.getDouble("auto_fraction")), maxVoxels_(p.getDouble("auto_max_voxels")),
-        preserve_(p.getBool("preserve_volume")) {
+        preserve_(p.getBool("preserve_volume")), maxShift_(p.getDouble("max_shift_voxels")) {
     if (!automatic_) parseDoubleStrict(p.getString("sigma"), sigma_);
   }
   std::string name() const override { return "blur"; }
@@ -68,15 +73,24 @@ public:
       }
     }
     const double before = preserve_ ? levelSetVolume<3>(s.image.GetPointer(), h) : 0.0;
-    s.image = gaussianBlur<3>(s.image.GetPointer(), sigma);
+    FloatImage3::Pointer original = s.image;
+    s.image = gaussianBlur<3>(original.GetPointer(), sigma);
     if (preserve_ && !shiftToVolume<3>(s.image.GetPointer(), before, h))
       s.warnings.push_back("blur: interior volume could not be restored within 3 voxels; left unshifted");
+    if (maxShift_ > 0) {
+      const float m = float(maxShift_ * h);
+      float* out = s.image->GetBufferPointer();
+      const float* in = original->GetBufferPointer();
+      const std::size_t n = original->GetLargestPossibleRegion().GetNumberOfPixels();
+      for (std::size_t i = 0; i < n; ++i) out[i] = in[i] + std::clamp(out[i] - in[i], -m, m);
+    }
   }
 
 private:
   bool automatic_, inVoxels_;
   double sigma_ = 0, fraction_, maxVoxels_;
   bool preserve_;
+  double maxShift_;
 };
 }  // namespace
 std::unique_ptr<Step> make_blur(const Parameters& p) { return std::make_unique<BlurStep>(p); }

@@ -231,7 +231,8 @@ GroomSetup loadV14Groom(const std::string& path, const std::vector<std::string>&
     } else if (tool == "auto_crop") setup.pipeline.add(stepWith("crop", {{"pad", pad}}));
     else if (tool == "auto_pad") setup.pipeline.add(stepWith("pad", {{"voxels", pad}}));
     else if (tool == "antialias")
-      setup.pipeline.add(stepWith("antialias", {{"iterations", p.text("antialias_iterations")}, {"max_rms", "0"}}));
+      setup.pipeline.add(stepWith(
+          "antialias", {{"iterations", p.text("antialias_iterations")}, {"max_rms", "0"}, {"preserve_volume", "false"}}));
     else if (tool == "fastmarching") setup.pipeline.add(stepWith("distance", {{"isovalue", p.text("fastmarching_isovalue")}}));
     else if (tool == "blur") setup.pipeline.add(stepWith("blur", {{"sigma", p.text("blur_sigma")}, {"sigma_in_voxels", "true"}}));
     else if (tool == "isotropic") setup.pipeline.add(stepWith("resample", {{"spacing", "0"}, {"max_spacing", "1"}}));

@@ -11,6 +11,7 @@
 #include "ReportTestData.h"
 #include "pssm/Analyze/Report.h"
 #include "pssm/Common/Exceptions.h"
+#include "pssm/IO/MeshIO.h"
 
 namespace fs = std::filesystem;
 using namespace pssm;
@@ -100,4 +101,26 @@ TEST(Report, RejectsImageFolderOutsideTheOutput) {
   o.imageDir = "../elsewhere";
   EXPECT_THROW(writeReport(reporttest::syntheticEllipsoidResults(5, 40, false), freshDir("report-bad").string(), o),
                InvalidArgument);
+}
+
+TEST(Report, SeveralComparisonsEachGetARowAndPictures) {
+  const fs::path dir = freshDir("report-pairs");
+  AnalysisResults r = reporttest::syntheticEllipsoidResults(12, 120, true);
+  for (size_t n = 0; n < r.groupLabels.size(); n += 4) r.groupLabels[n] = "third group";
+  r.groupNames = {"control", "patient", "third group"};
+  GroupComparison c = r.groupComparisons.front();
+  c.groupB = "third group";
+  c.permutationPValueAdjusted = 0.042;
+  r.groupComparisons.push_back(c);
+  r.pairCorrection = "fdr_bh";
+  writeReport(r, dir.string(), ReportOptions());
+  const std::string html = slurp(dir / "report.html");
+  EXPECT_NE(html.find("<td class=\"l\">patient vs control</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"l\">third group vs control</td>"), std::string::npos);
+  EXPECT_NE(html.find("p (adjusted, fdr_bh)"), std::string::npos);
+  EXPECT_NE(html.find("<td>0.0420</td>"), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(dir / "report_files" / "difference_control_vs_third_group_front.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "meshes" / "group_third_group_mean.vtk"));
+  const TriangleMesh mean = readMesh((dir / "meshes" / "mean.vtk").string());
+  EXPECT_TRUE(mean.pointData.count("control_vs_third_group_pvalue_fdr"));
 }

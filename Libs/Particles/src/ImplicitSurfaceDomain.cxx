@@ -37,33 +37,47 @@ ScalarGrid<D> gridFromImage(const FloatImage<D>& img) {
 /// The grid extended by `pad` voxels on every side, values extrapolated linearly from the two
 /// outermost voxels along each axis in turn (corners get the separable extension).
 template <unsigned D>
+ScalarGrid<D> geometryOf(const ScalarGrid<D>& g) {
+  ScalarGrid<D> out;
+  out.size = g.size;
+  out.spacing = g.spacing;
+  out.origin = g.origin;
+  out.direction = g.direction;
+  return out;
+}
+
+template <unsigned D>
 ScalarGrid<D> padLinearly(const ScalarGrid<D>& g, int pad) {
-  ScalarGrid<D> cur = g;
+  ScalarGrid<D> cur;
   for (unsigned a = 0; a < D; ++a) {
-    ScalarGrid<D> next = cur;
+    const ScalarGrid<D>& in = a == 0 ? g : cur;
+    ScalarGrid<D> next = geometryOf(in);
     next.size[a] += 2 * pad;
-    next.origin = cur.origin - cur.direction.col(a) * (pad * cur.spacing(a));
-    next.values.assign(next.voxelCount(), 0.0f);
+    next.origin = in.origin - in.direction.col(a) * (pad * in.spacing(a));
+    next.values.resize(next.voxelCount());
     std::size_t inner = 1;  // stride of axis a
-    for (unsigned b = 0; b < a; ++b) inner *= std::size_t(cur.size[b]);
-    const std::size_t n = std::size_t(cur.size[a]);
+    for (unsigned b = 0; b < a; ++b) inner *= std::size_t(in.size[b]);
+    const std::size_t n = std::size_t(in.size[a]);
     const std::size_t m = n + 2 * std::size_t(pad);
-    const std::size_t outer = cur.voxelCount() / (inner * n);
-    for (std::size_t o = 0; o < outer; ++o)
-      for (std::size_t i = 0; i < inner; ++i) {
-        const float* src = cur.values.data() + o * inner * n + i;
-        float* dst = next.values.data() + o * inner * m + i;
-        const double lo = src[0], lo1 = src[inner], hi = src[(n - 1) * inner],
-                     hi1 = src[(n - 2) * inner];
-        for (std::size_t k = 0; k < m; ++k) {
-          const long j = long(k) - pad;
-          double v;
-          if (j < 0) v = lo + double(j) * (lo1 - lo);
-          else if (j >= long(n)) v = hi + double(j - long(n) + 1) * (hi - hi1);
-          else v = src[std::size_t(j) * inner];
-          dst[k * inner] = float(v);
+    const std::size_t outer = in.voxelCount() / (inner * n);
+    for (std::size_t o = 0; o < outer; ++o) {  // rows along axis a, contiguous inner runs
+      const float* src = in.values.data() + o * inner * n;
+      float* dst = next.values.data() + o * inner * m;
+      for (std::size_t k = 0; k < m; ++k) {
+        const long j = long(k) - pad;
+        float* d = dst + k * inner;
+        if (j >= 0 && j < long(n)) {
+          std::copy(src + std::size_t(j) * inner, src + (std::size_t(j) + 1) * inner, d);
+          continue;
         }
+        // Linear extrapolation from the two outermost rows.
+        const float* e0 = j < 0 ? src : src + (n - 1) * inner;
+        const float* e1 = j < 0 ? src + inner : src + (n - 2) * inner;
+        const double steps = j < 0 ? double(-j) : double(j - long(n) + 1);
+        for (std::size_t i = 0; i < inner; ++i)
+          d[i] = float(e0[i] + steps * (double(e0[i]) - double(e1[i])));
       }
+    }
     cur = std::move(next);
   }
   return cur;
@@ -104,7 +118,8 @@ ScalarGrid<D> bsplineCoefficients(const ScalarGrid<D>& dt, double sigma = 0) {
   filter->SetSplineOrder(3);
   filter->SetInput(img);
   filter->Update();
-  ScalarGrid<D> c = dt;
+  ScalarGrid<D> c = geometryOf(dt);
+  c.values.resize(dt.values.size());
   const double* out = filter->GetOutput()->GetBufferPointer();
   for (std::size_t i = 0; i < c.values.size(); ++i) c.values[i] = float(out[i]);
   return c;

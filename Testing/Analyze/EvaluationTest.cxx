@@ -11,6 +11,7 @@
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Threads.h"
 #include "pssm/Statistics/PCA.h"
+#include "pssm/Statistics/Random.h"
 
 using namespace pssm;
 
@@ -111,6 +112,47 @@ TEST(EvaluationReference, SpecificityUsesSingularValuesAsVariancesAndTheStaticSe
     sum2 += nearest(x);
   }
   EXPECT_LT(relErr(c.specificity(1), sum2 / samples), 1e-10);
+}
+
+TEST(EvaluationReference, ThinUIsTheReferencesFullUAndLastRowMatchesIt) {
+  // The reference takes U from JacobiSVD(ComputeFullU); ParticleSSM takes ComputeThinU. Their
+  // first N-1 columns are the same numbers, so even the k = N-1 row (null-space column) agrees.
+  const Matrix P = test::ellipsoidShapes();
+  const Eigen::Index N = P.cols();
+  const EvaluationCurves c = evaluateReference(P, 3, 10);
+  double sum = 0;
+  for (Eigen::Index leave = 0; leave < N; ++leave) {
+    Matrix Y(P.rows(), N - 1);
+    Y << P.leftCols(leave), P.rightCols(N - leave - 1);
+    const Vector mu = Y.rowwise().mean();
+    Y.colwise() -= mu;
+    Eigen::JacobiSVD<Matrix> full(Y, Eigen::ComputeFullU), thin(Y, Eigen::ComputeThinU);
+    ASSERT_EQ(Matrix(full.matrixU().leftCols(N - 1)), thin.matrixU()) << "leave " << leave;
+    const Vector x = P.col(leave);
+    const auto U = full.matrixU().leftCols(N - 1);
+    sum += perParticleDistance(U * (U.transpose() * (x - mu)) + mu, x);
+  }
+  EXPECT_LT(relErr(c.generalization(N - 2), sum / double(N)), 1e-12);
+}
+
+TEST(EvaluationStandard, SpecificityRowOneByDirectDistances) {
+  // Row k = 1 redrawn: Random(deriveSeed(seed, 1)), x = mean + sqrt(lambda_1) z u_1, nearest
+  // training shape by the mean squared per-particle distance computed directly in D dimensions.
+  const Matrix P = test::ellipsoidShapes();
+  const int samples = 300;
+  const EvaluationCurves c = evaluateStandard(P, 3, {samples, 9});
+  const PcaResult pca = computePca(P);
+  Random rng(deriveSeed(9, 1));
+  Vector d(samples);
+  for (int i = 0; i < samples; ++i) {
+    const Vector x = pca.mean + std::sqrt(pca.eigenvalues(0)) * rng.normal() * pca.modes.col(0);
+    double best = 1e300;
+    for (Eigen::Index j = 0; j < P.cols(); ++j) best = std::min(best, (x - P.col(j)).squaredNorm() / 128.0);
+    d(i) = best;
+  }
+  EXPECT_LT(relErr(c.specificity(0), d.mean()), 1e-9);
+  const double sd = std::sqrt((d.array() - d.mean()).square().sum() / (samples - 1));
+  EXPECT_LT(relErr(c.specificitySe(0), sd / std::sqrt(double(samples))), 1e-6);
 }
 
 TEST(EvaluationStandard, DefinitionsOnEllipsoids) {

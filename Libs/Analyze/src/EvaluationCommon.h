@@ -11,9 +11,12 @@ namespace pssm::evaluation {
 /// Sum over particles of |a_j - b_j| (a, b shape vectors, dims coordinates per particle).
 inline double summedParticleDistance(const Eigen::Ref<const Vector>& a, const Eigen::Ref<const Vector>& b, int dims) {
   const Eigen::Index M = a.size() / dims;
-  double total = 0;
-  for (Eigen::Index j = 0; j < M; ++j) total += (a.segment(j * dims, dims) - b.segment(j * dims, dims)).norm();
-  return total;
+  if (dims == 3) {  // fixed-size columns: the hot loop of specificity
+    using Cols = Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>>;
+    return (Cols(a.data(), 3, M) - Cols(b.data(), 3, M)).colwise().norm().sum();
+  }
+  using Cols = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>>;
+  return (Cols(a.data(), dims, M) - Cols(b.data(), dims, M)).colwise().norm().sum();
 }
 
 /// Mean over particles of |a_j - b_j|.

@@ -18,9 +18,11 @@
 namespace pssm {
 namespace {
 
-// Above this many coordinates the thin U is used: its columns are the first N-1 columns of the
-// full U mathematically (the full D x D U would not fit in memory for large models).
-constexpr Eigen::Index kFullUMaxRows = 6000;
+// The reference computes the full D x D U and uses its first N-1 columns. Eigen's thin U is
+// exactly those columns (the Householder Q of the QR preconditioner applied to the first N-1
+// columns of the identity; EvaluationTest checks bitwise equality, null-space column included),
+// at O(D N^2) instead of O(D^2 N) time and O(D N) instead of O(D^2) memory.
+constexpr auto kReferenceU = Eigen::ComputeThinU;
 
 Vector referenceCompactness(const Matrix& Y, Vector& se) {
   const Eigen::Index D = Y.rows(), N = Y.cols();
@@ -48,7 +50,7 @@ void referenceGeneralization(const Matrix& P, int dims, Vector& value, Vector& s
     const Vector mu = Y.rowwise().mean();
     Y.colwise() -= mu;
     const Vector ytest = P.col(leave);
-    Eigen::JacobiSVD<Matrix> svd(Y, D <= kFullUMaxRows ? Eigen::ComputeFullU : Eigen::ComputeThinU);
+    Eigen::JacobiSVD<Matrix> svd(Y, kReferenceU);
     for (Eigen::Index mode = 1; mode < N; ++mode) {
       const auto epsi = svd.matrixU().leftCols(mode);
       const Vector betas = epsi.transpose() * (ytest - mu);
@@ -72,7 +74,7 @@ void referenceSpecificity(const Matrix& P, int dims, int samples, Vector& value,
   const Vector mu = P.rowwise().mean();
   Matrix Y = P;
   Y.colwise() -= mu;
-  Eigen::JacobiSVD<Matrix> svd(Y, D <= kFullUMaxRows ? Eigen::ComputeFullU : Eigen::ComputeThinU);
+  Eigen::JacobiSVD<Matrix> svd(Y, kReferenceU);
   const Vector allValues = svd.singularValues();
 
   // One generator and one distribution for the whole curve, as the reference's static ones

@@ -49,6 +49,8 @@ void standardSpecificity(const Matrix& P, const PcaResult& pca, int dims, const 
                          Vector& value, Vector& se) {
   const Eigen::Index N = P.cols();
   const Eigen::Index K = pca.eigenvalues.size();
+  const Eigen::Index M = P.rows() / dims;
+  const Vector trainingNorms = (P.colwise() - pca.mean).colwise().squaredNorm().transpose();
   value.resize(N - 1);
   se.resize(N - 1);
   for (Eigen::Index k = 1; k < N; ++k) {
@@ -57,15 +59,16 @@ void standardSpecificity(const Matrix& P, const PcaResult& pca, int dims, const 
     Matrix z(used, options.specificitySamples);
     for (int i = 0; i < options.specificitySamples; ++i)
       for (Eigen::Index j = 0; j < used; ++j) z(j, i) = rng.normal();
-    const Matrix samples =
-        (pca.modes.leftCols(used) * (pca.eigenvalues.head(used).cwiseSqrt().asDiagonal() * z)).colwise() + pca.mean;
+    // In the orthonormal mode basis: x - mean = U_k b and U_k^T (y_j - mean) = the first k scores
+    // of y_j, so |x - y_j|^2 = |b|^2 + |y_j - mean|^2 - 2 b . scores_j(1..k), with no D-sized work.
+    const Matrix b = pca.eigenvalues.head(used).cwiseSqrt().asDiagonal() * z;  // used x samples
+    const Matrix cross = pca.scores.leftCols(used) * b;                         // N x samples
     Vector closest(options.specificitySamples);
-#pragma omp parallel for schedule(static)
     for (int i = 0; i < options.specificitySamples; ++i) {
+      const double bb = b.col(i).squaredNorm();
       double best = std::numeric_limits<double>::infinity();
-      for (Eigen::Index j = 0; j < N; ++j)
-        best = std::min(best, evaluation::meanSquaredParticleDistance(samples.col(i), P.col(j), dims));
-      closest(i) = best;
+      for (Eigen::Index j = 0; j < N; ++j) best = std::min(best, bb + trainingNorms(j) - 2.0 * cross(j, i));
+      closest(i) = std::max(best, 0.0) / double(M);
     }
     value(k - 1) = closest.mean();
     se(k - 1) = evaluation::standardError(closest);

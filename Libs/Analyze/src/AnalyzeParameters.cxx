@@ -43,7 +43,8 @@ ParameterTable makeTable() {
                  "(checked against the shapes), optional `group` column, other columns numeric covariates (e.g. age).")
       .input();
   t.addNoDefault("mesh_files", PT::PathList,
-                 "Optional surface per shape and domain (same order as point_files), used as reconstruction template.")
+                 "Optional surface per shape and domain (same order as point_files), used as reconstruction template; "
+                 "an empty list is the same as none.")
       .input();
   t.addNoDefault("template_mesh", PT::Path,
                  "Optional template surface in the space of the mean shape, warped to the mean, modes and group means.")
@@ -88,7 +89,7 @@ ParameterTable makeTable() {
     }
     if (p.given("mesh_files")) {
       const auto m = p.getPathList("mesh_files");
-      if (m.size() != files.size())
+      if (!m.empty() && m.size() != files.size())
         issues.push_back(p.issue("mesh_files", std::to_string(m.size()) + " mesh files for " +
                                                    std::to_string(files.size()) + " point files (one per file)"));
     }

@@ -68,6 +68,14 @@ TEST(ImplicitSurfaceDomain, InterpolatesEveryVoxelExactly) {
   for (int j = 0; j < 7; ++j)
     for (int i = 0; i < 9; ++i)
       EXPECT_NEAR(dom.value(g.physicalPoint({i, j})), g.values[g.linearIndex({i, j})], 1e-5);
+  // 3D with long (truncated recursive start) and short (exact start) lines.
+  ScalarGrid<3> h = ScalarGrid<3>::sample({30, 5, 21}, PointD<3>(1, 0.7, 1.3), PointD<3>::Zero(),
+                                          [&](const PointD<3>& x) { return x(2) - 9 + 3 * uniform(rng); });
+  const ImplicitSurfaceDomain<3> dom3(h);
+  for (int k = 0; k < 21; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 30; ++i)
+        ASSERT_NEAR(dom3.value(h.physicalPoint({i, j, k})), h.values[h.linearIndex({i, j, k})], 1e-5);
 }
 
 TEST(ImplicitSurfaceDomain, ProjectionLandsOnTheAnalyticSphere) {

@@ -1,6 +1,5 @@
 #include "pssm/Particles/ImplicitSurfaceDomain.h"
 
-#include <itkBSplineDecompositionImageFilter.h>
 #include <itkImageRegionConstIterator.h>
 #include <itkSmoothingRecursiveGaussianImageFilter.h>
 
@@ -100,29 +99,63 @@ typename itk::Image<float, D>::Pointer toItk(const ScalarGrid<D>& g) {
   return img;
 }
 
-/// Cubic B-spline coefficients of the grid values (ITK, mirror boundary), same geometry.
-/// sigma > 0: of the values smoothed by a recursive Gaussian of physical width sigma.
-template <unsigned D>
-ScalarGrid<D> bsplineCoefficients(const ScalarGrid<D>& dt, double sigma = 0) {
-  using Image = itk::Image<float, D>;
-  using Coeff = itk::Image<double, D>;
-  typename Image::Pointer img = toItk(dt);
-  if (sigma > 0) {
-    auto smooth = itk::SmoothingRecursiveGaussianImageFilter<Image, Image>::New();
-    smooth->SetSigma(sigma);
-    smooth->SetInput(img);
-    smooth->Update();
-    img = smooth->GetOutput();
+/// In-place cubic B-spline prefilter of one line (Unser's recursive filter: pole z = sqrt(3)-2,
+/// gain 6, mirror boundary; the causal start is truncated where z^k < 1e-10).
+void prefilterLine(double* c, std::size_t n) {
+  if (n < 2) return;
+  const double z = std::sqrt(3.0) - 2.0;
+  for (std::size_t k = 0; k < n; ++k) c[k] *= 6.0;
+  const std::size_t horizon = std::size_t(std::ceil(std::log(1e-10) / std::log(std::abs(z))));
+  if (horizon < n) {
+    double zn = z, sum = c[0];
+    for (std::size_t k = 1; k < horizon; ++k, zn *= z) sum += zn * c[k];
+    c[0] = sum;
+  } else {  // exact mirror-symmetric start for short lines
+    double zn = z, z2n = std::pow(z, double(n - 1)), sum = c[0] + z2n * c[n - 1];
+    const double iz = 1.0 / z;
+    z2n *= z2n * iz;
+    for (std::size_t k = 1; k + 1 < n; ++k, zn *= z, z2n *= iz) sum += (zn + z2n) * c[k];
+    c[0] = sum / (1.0 - zn * zn);
   }
-  auto filter = itk::BSplineDecompositionImageFilter<Image, Coeff>::New();
-  filter->SetSplineOrder(3);
-  filter->SetInput(img);
-  filter->Update();
-  ScalarGrid<D> c = geometryOf(dt);
-  c.values.resize(dt.values.size());
-  const double* out = filter->GetOutput()->GetBufferPointer();
-  for (std::size_t i = 0; i < c.values.size(); ++i) c.values[i] = float(out[i]);
+  for (std::size_t k = 1; k < n; ++k) c[k] += z * c[k - 1];
+  c[n - 1] = (z / (z * z - 1.0)) * (z * c[n - 2] + c[n - 1]);
+  for (std::size_t k = n - 1; k-- > 0;) c[k] = z * (c[k + 1] - c[k]);
+}
+
+/// Cubic B-spline coefficients of the grid values (interpolating: the spline equals the values at
+/// every voxel), same geometry; separable, axis by axis, in double per line.
+template <unsigned D>
+ScalarGrid<D> bsplineCoefficients(ScalarGrid<D> c) {
+  std::vector<double> line;
+  for (unsigned a = 0; a < D; ++a) {
+    std::size_t inner = 1;
+    for (unsigned b = 0; b < a; ++b) inner *= std::size_t(c.size[b]);
+    const std::size_t n = std::size_t(c.size[a]);
+    const std::size_t outer = c.voxelCount() / (inner * n);
+    line.resize(n);
+    for (std::size_t o = 0; o < outer; ++o)
+      for (std::size_t i = 0; i < inner; ++i) {
+        float* v = c.values.data() + o * inner * n + i;
+        for (std::size_t k = 0; k < n; ++k) line[k] = v[k * inner];
+        prefilterLine(line.data(), n);
+        for (std::size_t k = 0; k < n; ++k) v[k * inner] = float(line[k]);
+      }
+  }
   return c;
+}
+
+/// Coefficients of the values smoothed by ITK's recursive Gaussian of physical width sigma.
+template <unsigned D>
+ScalarGrid<D> smoothedCoefficients(const ScalarGrid<D>& dt, double sigma) {
+  using Image = itk::Image<float, D>;
+  auto smooth = itk::SmoothingRecursiveGaussianImageFilter<Image, Image>::New();
+  smooth->SetSigma(sigma);
+  smooth->SetInput(toItk(dt));
+  smooth->Update();
+  ScalarGrid<D> s = geometryOf(dt);
+  const float* out = smooth->GetOutput()->GetBufferPointer();
+  s.values.assign(out, out + dt.values.size());
+  return bsplineCoefficients<D>(std::move(s));
 }
 
 /// The interpolated values at the voxels: the coefficients filtered by the cubic B-spline's
@@ -330,8 +363,8 @@ template <unsigned D>
 const ScalarGrid<D>& ImplicitSurfaceDomain<D>::curvatureCoefficients() const {
   if (!(options_.curvatureSmoothing > 0)) return coeff_;
   std::call_once(curvOnce_, [this] {
-    curvCoeff_ = bsplineCoefficients<D>(splineValuesAtVoxels(coeff_),
-                                        options_.curvatureSmoothing * minSpacing_);
+    curvCoeff_ = smoothedCoefficients<D>(splineValuesAtVoxels(coeff_),
+                                         options_.curvatureSmoothing * minSpacing_);
   });
   return curvCoeff_;
 }

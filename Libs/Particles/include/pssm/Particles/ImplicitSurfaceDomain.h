@@ -1,7 +1,7 @@
 #pragma once
 // The zero level set of a distance transform (negative inside, positive outside) as a particle
 // domain. The DT, extended by kPad voxels of linear extrapolation on every side, is interpolated
-// with a cubic B-spline (coefficients from ITK's BSplineDecompositionImageFilter), so value,
+// with an interpolating cubic B-spline (Unser's recursive prefilter), so value,
 // gradient and Hessian are exact derivatives of one C2 function: Newton projection converges
 // quadratically and finite-difference checks of the derivatives hold to rounding. See
 // docs/algorithms/implicit-domain.md. No ITK in this header: images are read in the .cxx.

@@ -122,25 +122,32 @@ void prefilterLine(double* c, std::size_t n) {
   for (std::size_t k = n - 1; k-- > 0;) c[k] = z * (c[k + 1] - c[k]);
 }
 
-/// Cubic B-spline coefficients of the grid values (interpolating: the spline equals the values at
-/// every voxel), same geometry; separable, axis by axis, in double per line.
-template <unsigned D>
-ScalarGrid<D> bsplineCoefficients(ScalarGrid<D> c) {
+/// Apply `f(line, n)` to every line of the grid along every axis in turn (separable filters);
+/// lines are processed in double.
+template <unsigned D, typename F>
+void filterLines(ScalarGrid<D>& g, F f) {
   std::vector<double> line;
   for (unsigned a = 0; a < D; ++a) {
     std::size_t inner = 1;
-    for (unsigned b = 0; b < a; ++b) inner *= std::size_t(c.size[b]);
-    const std::size_t n = std::size_t(c.size[a]);
-    const std::size_t outer = c.voxelCount() / (inner * n);
+    for (unsigned b = 0; b < a; ++b) inner *= std::size_t(g.size[b]);
+    const std::size_t n = std::size_t(g.size[a]);
+    const std::size_t outer = g.voxelCount() / (inner * n);
     line.resize(n);
     for (std::size_t o = 0; o < outer; ++o)
       for (std::size_t i = 0; i < inner; ++i) {
-        float* v = c.values.data() + o * inner * n + i;
+        float* v = g.values.data() + o * inner * n + i;
         for (std::size_t k = 0; k < n; ++k) line[k] = v[k * inner];
-        prefilterLine(line.data(), n);
+        f(line.data(), n);
         for (std::size_t k = 0; k < n; ++k) v[k * inner] = float(line[k]);
       }
   }
+}
+
+/// Cubic B-spline coefficients of the grid values (interpolating: the spline equals the values at
+/// every voxel), same geometry.
+template <unsigned D>
+ScalarGrid<D> bsplineCoefficients(ScalarGrid<D> c) {
+  filterLines(c, prefilterLine);
   return c;
 }
 
@@ -159,28 +166,16 @@ ScalarGrid<D> smoothedCoefficients(const ScalarGrid<D>& dt, double sigma) {
 }
 
 /// The interpolated values at the voxels: the coefficients filtered by the cubic B-spline's
-/// integer samples (1, 4, 1)/6 along every axis (mirror boundary, as the decomposition).
+/// integer samples (1, 4, 1)/6 along every axis (mirror boundary, as the prefilter).
 template <unsigned D>
-ScalarGrid<D> splineValuesAtVoxels(const ScalarGrid<D>& coeff) {
-  ScalarGrid<D> cur = coeff;
-  std::vector<double> line;
-  for (unsigned a = 0; a < D; ++a) {
-    std::size_t inner = 1;
-    for (unsigned b = 0; b < a; ++b) inner *= std::size_t(cur.size[b]);
-    const std::size_t n = std::size_t(cur.size[a]);
-    const std::size_t outer = cur.voxelCount() / (inner * n);
-    line.resize(n);
-    for (std::size_t o = 0; o < outer; ++o)
-      for (std::size_t i = 0; i < inner; ++i) {
-        float* v = cur.values.data() + o * inner * n + i;
-        for (std::size_t k = 0; k < n; ++k) line[k] = v[k * inner];
-        for (std::size_t k = 0; k < n; ++k) {
-          const double l = line[k > 0 ? k - 1 : 1], r = line[k + 1 < n ? k + 1 : n - 2];
-          v[k * inner] = float((l + 4 * line[k] + r) / 6);
-        }
-      }
-  }
-  return cur;
+ScalarGrid<D> splineValuesAtVoxels(ScalarGrid<D> g) {
+  std::vector<double> copy;
+  filterLines(g, [&copy](double* line, std::size_t n) {
+    copy.assign(line, line + n);
+    for (std::size_t k = 0; k < n; ++k)
+      line[k] = (copy[k > 0 ? k - 1 : 1] + 4 * copy[k] + copy[k + 1 < n ? k + 1 : n - 2]) / 6;
+  });
+  return g;
 }
 
 /// Cubic B-spline weights (and first/second derivatives) of the 4 coefficients around t in [0,1).

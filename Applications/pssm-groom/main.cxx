@@ -12,7 +12,7 @@
 int main(int argc, char** argv) {
   using namespace pssm;
   tool::Tool t("pssm-groom", "Groom segmentations into distance transforms, meshes and transforms");
-  t.addParameterFile(true);
+  t.addParameterFile(false);  // optional only so that --param-docs runs without one
   std::vector<std::string> tools;
   bool keepGoing = false;
   std::string report;
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
 
   return t.main(argc, argv, [&]() -> int {
     const std::string& file = t.parameterFile();
+    if (file.empty()) throw InvalidArgument("a groom file is required (run 'pssm-groom --help' for usage)");
     const bool native = groom::isNativeGroomFile(file);
     if (native && !tools.empty())
       throw InvalidArgument(file + ": tools on the command line are for v1.4 groom files; a native file lists its "

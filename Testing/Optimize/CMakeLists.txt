@@ -2,7 +2,7 @@ if(NOT TARGET pssmOptimize)
   return()
 endif()
 pssm_add_gtest(NAME OptimizeUnitTests
-  SOURCES SurfaceEntropyTest.cxx ShapeSpaceTermsTest.cxx OptimizeParametersTest.cxx
+  SOURCES SurfaceEntropyTest.cxx ShapeSpaceTermsTest.cxx OptimizeParametersTest.cxx ConsensusSplitTest.cxx
   LIBS ParticleSSM::Optimize
   LABEL unit)
 

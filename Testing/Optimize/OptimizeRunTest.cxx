@@ -157,7 +157,7 @@ TEST(OptimizeRun, InitializeOnlyAndPointFilesRestart) {
   const std::string dir = freshDirectory("init");
   const auto inputs = makeEllipsoids(dir, 3);
   const std::string path = dir + "/params.xml";
-  std::ofstream(path) << xmlFor(inputs, kSmall);
+  std::ofstream(path) << xmlFor(inputs, kSmall + "<output_points_prefix>v14/pts</output_points_prefix>\n");
   const Parameters p = parseParameterFile(path, optimizeParameterTable());
   RunOptions o;
   o.initializeOnly = true;
@@ -165,6 +165,9 @@ TEST(OptimizeRun, InitializeOnlyAndPointFilesRestart) {
   const RunSummary s = runOptimization(optimizeSettingsFrom(p), p, o);
   EXPECT_EQ(s.phases.size(), 7u);
   EXPECT_TRUE(fs::exists(dir + "/out/initialize_summary.json"));
+  // v1.4 outputs: <prefix>.<domain>.lpts / .wpts, the same points as the .particles files
+  EXPECT_EQ(readFileBytes(dir + "/out/v14/pts.2.lpts"), readFileBytes(dir + "/out/ell2_local.particles"));
+  EXPECT_EQ(readFileBytes(dir + "/out/v14/pts.2.wpts"), readFileBytes(dir + "/out/ell2_world.particles"));
   // optimize only (processing_mode -2) from those points
   std::string extra = kSmall + "<processing_mode>-2</processing_mode>\n<point_files>\n";
   for (int i = 0; i < 3; ++i) extra += "out/ell" + std::to_string(i) + "_local.particles\n";

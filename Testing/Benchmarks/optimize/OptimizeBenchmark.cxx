@@ -3,6 +3,7 @@
 // of a full run with the v5.2 iteration defaults. Prints numbers; not a test.
 //   pssm-bench-optimize scaling [iterations]        shapes 10..1000 x particles 128..1024
 //   pssm-bench-optimize defaults <dir>              20 ellipsoids x 256, v5.2 defaults, files in <dir>
+//   pssm-bench-optimize point <shapes> <particles> <iterations>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -126,10 +127,14 @@ int main(int argc, char** argv) {
   try {
     if (mode == "scaling") return scaling(argc > 2 ? std::atoi(argv[2]) : 20);
     if (mode == "defaults") return defaults(argc > 2 ? argv[2] : "/tmp/pssm-bench-optimize");
+    if (mode == "point" && argc > 4) {
+      scalingPoint(std::atoi(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
+      return 0;
+    }
   } catch (const std::exception& e) {
     std::cerr << "pssm-bench-optimize: error: " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "usage: pssm-bench-optimize scaling [iterations] | defaults [dir]\n";
+  std::cerr << "usage: pssm-bench-optimize scaling [iterations] | defaults [dir] | point S P I\n";
   return 2;
 }

@@ -202,6 +202,15 @@ TEST(GroomReflect, MirroredSubjectMapsBackOntoItsOriginal) {
   EXPECT_LT(A.determinant(), 0);
   auto dt = readImage<3>(result.subjects[0].output);
   EXPECT_LT(analyticDeviation(dt.GetPointer(), T, snowman), 0.75);
+  // a name that is not in the cohort is an error before any work
+  Pipeline wrong;
+  wrong.add(step("reflect", {{"subjects", "seg9"}}));
+  try {
+    wrong.run(job);
+    ADD_FAILURE();
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "reflect: subject 'seg9' is not in the cohort");
+  }
   // the small sphere, on +x in the input, is on -x after reflection about the centred origin
   const double probe[3] = {-(22 - 15.0), 0, 0};  // centre of mass is near x = 15
   EXPECT_LT(interpolateAt<3>(dt.GetPointer(), probe), 0);

@@ -1,6 +1,7 @@
 // align (ICP to the cohort medoid or a named subject) and surface (mesh output).
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <limits>
 #include <map>
 
@@ -54,6 +55,10 @@ public:
   std::string name() const override { return "align"; }
   bool accepts(ImageKind k) const override { return k != ImageKind::Raw; }
   bool needsCohort() const override { return true; }
+  void checkSubjects(const std::vector<std::string>& names) const override {
+    if (!reference_.empty() && std::find(names.begin(), names.end(), reference_) == names.end())
+      throw InvalidArgument("align: reference subject '" + reference_ + "' is not in the cohort");
+  }
   CohortSummary summarize(const SubjectState& s) const override {
     CohortSummary out;
     out.mesh = decimateSurface(shapeSurface(s, 0.0), vertices_);

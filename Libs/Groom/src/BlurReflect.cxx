@@ -122,7 +122,11 @@ public:
   }
   std::string name() const override { return "reflect"; }
   bool accepts(ImageKind k) const override { return k != ImageKind::Raw; }
-  void prepare(const std::vector<CohortSummary>&, const std::vector<std::string>&) override {}
+  void checkSubjects(const std::vector<std::string>& names) const override {
+    const std::set<std::string> known(names.begin(), names.end());
+    for (const auto& s : subjects_)
+      if (!known.count(s)) throw InvalidArgument("reflect: subject '" + s + "' is not in the cohort");
+  }
   void apply(SubjectState& s) const override {
     if (!subjects_.count(s.name)) return;
     s.image = reflectAboutOrigin<3>(s.image.GetPointer(), axis_);
@@ -130,8 +134,6 @@ public:
     R(axis_, axis_) = -1;
     s.toOriginal = s.toOriginal * R;
   }
-  const std::set<std::string>& subjects() const { return subjects_; }
-
 private:
   unsigned axis_;
   std::set<std::string> subjects_;

@@ -152,6 +152,8 @@ GroomResult Pipeline::run(const GroomJob& job) {
         }
   }
 
+  for (const auto& s : steps_) s->checkSubjects(names);
+
   std::vector<Failure> failures(n);
   auto alive = [&](std::size_t i) { return failures[i].message.empty(); };
   auto fail = [&](std::size_t i, const std::exception& e) { failures[i] = {e.what(), exitCodeFor(e)}; };

@@ -52,6 +52,9 @@ public:
   virtual CohortSummary summarize(const SubjectState& s) const { return {}; }
   /// Called once with the summaries of every subject still in the cohort (same order as `names`).
   virtual void prepare(const std::vector<CohortSummary>& summaries, const std::vector<std::string>& names) {}
+  /// Called once before any work with every subject's name; throws InvalidArgument when the step's
+  /// parameters name a subject that is not in the cohort.
+  virtual void checkSubjects(const std::vector<std::string>& names) const {}
   /// Thread-safe: called concurrently for different subjects.
   virtual void apply(SubjectState& s) const = 0;
 };

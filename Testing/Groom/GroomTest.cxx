@@ -375,3 +375,22 @@ TEST_F(GroomBadInput, KeepGoingGroomsTheOthersAndReportsTheFailure) {
   std::string all((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(all.find("seg0," + job.inputs[0] + "," + job.outputs[0] + ",failed,"), std::string::npos) << all;
 }
+
+TEST(GroomSurface, SmoothedDecimatedMeshIsClosedOutwardAndNearTheTargetSize) {
+  TempDir dir("surface");
+  const Implicit shape = ellipsoid(15, 16, 14, 10, 7, 6);
+  GroomJob job = writeCohort(dir, {{grid({0, 0, 0}, {1, 1, 1}, {32, 32, 30}), shape}});
+  Pipeline p;
+  p.add(step("antialias"));
+  p.add(step("distance"));
+  p.add(step("surface", {{"smoothing_iterations", "15"}, {"target_vertices", "600"}, {"format", "ply"}}));
+  const auto result = p.run(job);
+  ASSERT_EQ(result.failed(), 0u);
+  EXPECT_EQ(result.subjects[0].meshPath, dir.file("out/seg0_DT.ply"));
+  const TriangleMesh m = readMesh(result.subjects[0].meshPath);
+  EXPECT_NEAR(m.numVertices(), 600, 60);
+  EXPECT_EQ(eulerCharacteristic(m), 2);
+  const double v = groom::enclosedVolume(m);  // positive: faces point outward
+  EXPECT_NEAR(v / (4.0 / 3 * M_PI * 10 * 7 * 6), 1.0, 0.05);
+  for (int i = 0; i < m.numVertices(); ++i) EXPECT_LT(std::abs(shape(m.V(i, 0), m.V(i, 1), m.V(i, 2))), 0.9) << i;
+}

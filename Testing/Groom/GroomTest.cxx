@@ -202,6 +202,21 @@ TEST(GroomReflect, MirroredSubjectMapsBackOntoItsOriginal) {
   EXPECT_LT(A.determinant(), 0);
   auto dt = readImage<3>(result.subjects[0].output);
   EXPECT_LT(analyticDeviation(dt.GetPointer(), T, snowman), 0.75);
+  // the same subject chosen through a table file gives the same transform
+  std::ofstream(dir.file("sides.csv")) << "subject,reflect\n# left ones\nseg0, 1\n";
+  Pipeline fromTable;
+  fromTable.add(step("center"));
+  fromTable.add(step("reflect", {{"subjects_file", dir.file("sides.csv")}}));
+  fromTable.add(step("antialias"));
+  fromTable.add(step("distance"));
+  EXPECT_TRUE(fromTable.run(job).subjects[0].toOriginal.isApprox(T, 1e-12));
+  std::ofstream(dir.file("bad.csv")) << "subject,reflect\nseg0,yes\n";
+  try {
+    step("reflect", {{"subjects_file", dir.file("bad.csv")}});
+    ADD_FAILURE();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.issues().front().format(), dir.file("bad.csv") + ":2: reflect flag must be 0 or 1, got 'yes'");
+  }
   // a name that is not in the cohort is an error before any work
   Pipeline wrong;
   wrong.add(step("reflect", {{"subjects", "seg9"}}));

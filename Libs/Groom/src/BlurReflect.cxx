@@ -1,6 +1,7 @@
 // blur (physical sigma or auto from the local feature size) and reflect.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <vector>
 
@@ -104,6 +105,10 @@ const ParameterTable& reflectTable() {
                      "shape. Needs identity image directions (resample first otherwise).");
     t.add("axis", ParamType::String, "X", "X, Y or Z.");
     t.add("subjects", ParamType::StringList, "", "Names of the subjects to reflect (input file names without extension).");
+    t.addNoDefault("subjects_file", ParamType::Path,
+                   "A table of subjects: lines 'name,flag' (flag 1 = reflect, 0 = keep; a first line whose flag is "
+                   "not 0/1 is a header) or just 'name'; '#' starts a comment line. Adds to subjects.")
+        .input();
     t.addCheck([](const Parameters& p, std::vector<ParseIssue>& issues) {
       const std::string a = p.getString("axis");
       if (a != "X" && a != "Y" && a != "Z") issues.push_back(p.issue("axis", "<axis> must be X, Y or Z, got '" + a + "'"));
@@ -119,6 +124,7 @@ public:
     const std::string a = p.getString("axis");
     axis_ = a == "X" ? 0u : a == "Y" ? 1u : 2u;
     for (const auto& s : p.getStringList("subjects")) subjects_.insert(s);
+    if (p.has("subjects_file")) readTable(p.getPath("subjects_file"));
   }
   std::string name() const override { return "reflect"; }
   bool accepts(ImageKind k) const override { return k != ImageKind::Raw; }
@@ -135,6 +141,25 @@ public:
     s.toOriginal = s.toOriginal * R;
   }
 private:
+  void readTable(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw IOError(path + ": cannot read the reflect table");
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+      auto trim = [](std::string s) {
+        const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
+        return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+      };
+      line = trim(line);
+      if (line.empty() || line[0] == '#') continue;
+      const auto comma = line.find(',');
+      const std::string name = trim(line.substr(0, comma));
+      const std::string flag = comma == std::string::npos ? "1" : trim(line.substr(comma + 1));
+      if (flag == "1") subjects_.insert(name);
+      else if (flag != "0" && n != 1)
+        throw ParseError(path, n, "", "reflect flag must be 0 or 1, got '" + flag + "'");
+    }
+  }
   unsigned axis_;
   std::set<std::string> subjects_;
 };

@@ -8,5 +8,6 @@ out="${2:-$root/docs/parameters}"
 mkdir -p "$out"
 for t in "$bin"/pssm-*; do
   [ -x "$t" ] || continue
+  case "$(basename "$t")" in pssm-bench-*) continue ;; esac
   "$t" --param-docs "$out"
 done

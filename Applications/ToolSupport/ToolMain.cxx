@@ -40,8 +40,11 @@ int Tool::main(int argc, char** argv, const std::function<int()>& body) {
     std::cout << e.what() << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::cerr << name_ << ": error: " << e.what() << "\nRun '" << name_ << " --help' for usage.\n";
-    return 2;
+    // --param-docs needs none of the tool's required arguments
+    if (paramDocsDir_.empty()) {
+      std::cerr << name_ << ": error: " << e.what() << "\nRun '" << name_ << " --help' for usage.\n";
+      return 2;
+    }
   }
   if (!paramDocsDir_.empty()) {
     try {

@@ -11,6 +11,7 @@ mkdir -p "$OUT"
 OUT="$(cd "$OUT" && pwd)"
 BIN="${PSSM_BIN:-$root/build/bin}"
 THREADS="${PSSM_THREADS:-0}"
+# PSSM_PARTICLES (default 256): particles per shape
 
 echo "== 1/4 generate: synthetic cohort -> $OUT/cohort"
 "$BIN/pssm-generate" "$here/generate.xml" --output-dir "$OUT/cohort" --force --threads "$THREADS"
@@ -37,10 +38,10 @@ cat > "$OUT/groom.xml" <<XML
 XML
 "$BIN/pssm-groom" "$OUT/groom.xml" --threads "$THREADS"
 
-echo "== 3/4 optimize: 128 corresponding particles per shape ($OUT/particles)"
+echo "== 3/4 optimize: corresponding particles per shape ($OUT/particles)"
 {
   echo '<?xml version="1.0" ?>'
-  echo '<number_of_particles>128</number_of_particles>'
+  echo "<number_of_particles>${PSSM_PARTICLES:-256}</number_of_particles>"
   echo '<iterations_per_split>150</iterations_per_split>'
   echo '<optimization_iterations>400</optimization_iterations>'
   echo '<starting_regularization>100</starting_regularization>'

@@ -72,6 +72,6 @@ function(pssm_add_gtest)
     PSSM_BINARY_DIR="${PROJECT_BINARY_DIR}"
     PSSM_TOOL_DIR="${PROJECT_BINARY_DIR}/bin")
   pssm_target_warnings(${A_NAME})
-  gtest_discover_tests(${A_NAME} PROPERTIES LABELS ${A_LABEL} DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(${A_NAME} PROPERTIES LABELS ${A_LABEL} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()

@@ -12,7 +12,7 @@ pssm_link_itk(pssmOptimizeTestSupport)
 pssm_target_warnings(pssmOptimizeTestSupport)
 
 pssm_add_gtest(NAME OptimizeIntegrationTests
-  SOURCES OptimizeRunTest.cxx
+  SOURCES OptimizeRunTest.cxx FixedParticlesTest.cxx
   LIBS pssmOptimizeTestSupport
   LABEL integration)
 

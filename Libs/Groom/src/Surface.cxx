@@ -21,47 +21,9 @@
 #include <cmath>
 
 #include "pssm/Common/Exceptions.h"
+#include "pssm/IO/VtkMesh.h"
 
 namespace pssm::groom {
-
-static vtkSmartPointer<vtkPolyData> toPolyData(const TriangleMesh& m) {
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(m.numVertices());
-  for (int i = 0; i < m.numVertices(); ++i) pts->SetPoint(i, m.V(i, 0), m.V(i, 1), m.V(i, 2));
-  vtkNew<vtkCellArray> cells;
-  for (int f = 0; f < m.numFaces(); ++f) {
-    const vtkIdType ids[3] = {m.F(f, 0), m.F(f, 1), m.F(f, 2)};
-    cells->InsertNextCell(3, ids);
-  }
-  pd->SetPoints(pts);
-  pd->SetPolys(cells);
-  return pd;
-}
-
-static TriangleMesh fromPolyData(vtkPolyData* pd) {
-  vtkNew<vtkTriangleFilter> tri;
-  tri->SetInputData(pd);
-  tri->PassVertsOff();
-  tri->PassLinesOff();
-  tri->Update();
-  vtkPolyData* t = tri->GetOutput();
-  TriangleMesh m;
-  m.V.resize(t->GetNumberOfPoints(), 3);
-  for (vtkIdType i = 0; i < t->GetNumberOfPoints(); ++i) {
-    double p[3];
-    t->GetPoint(i, p);
-    m.V.row(i) << p[0], p[1], p[2];
-  }
-  m.F.resize(t->GetNumberOfPolys(), 3);
-  vtkIdType npts = 0;
-  const vtkIdType* ids = nullptr;
-  auto polys = t->GetPolys();
-  polys->InitTraversal();
-  for (int f = 0; polys->GetNextCell(npts, ids); ++f) m.F.row(f) << int(ids[0]), int(ids[1]), int(ids[2]);
-  return m;
-}
 
 double enclosedVolume(const TriangleMesh& m) {
   double v = 0;
@@ -90,7 +52,7 @@ TriangleMesh extractSurface(const FloatImage3* image, double isovalue) {
   fe->ComputeGradientsOff();
   fe->ComputeScalarsOff();
   fe->Update();
-  TriangleMesh m = fromPolyData(fe->GetOutput());
+  TriangleMesh m = fromVtkPolyData(fe->GetOutput(), /*withPointData=*/false);
   if (m.numFaces() == 0) throw InvalidArgument("the image has no surface at isovalue " + std::to_string(isovalue));
   const auto origin = image->GetOrigin();
   const auto sp = image->GetSpacing();
@@ -110,7 +72,7 @@ TriangleMesh extractSurface(const FloatImage3* image, double isovalue) {
 TriangleMesh smoothSurface(const TriangleMesh& mesh, int iterations, double passband) {
   if (iterations <= 0) return mesh;
   vtkNew<vtkWindowedSincPolyDataFilter> f;
-  f->SetInputData(toPolyData(mesh));
+  f->SetInputData(toVtkPolyData(mesh));
   f->SetNumberOfIterations(iterations);
   f->SetPassBand(passband);
   f->NormalizeCoordinatesOn();
@@ -118,17 +80,17 @@ TriangleMesh smoothSurface(const TriangleMesh& mesh, int iterations, double pass
   f->FeatureEdgeSmoothingOff();
   f->NonManifoldSmoothingOn();
   f->Update();
-  return fromPolyData(f->GetOutput());
+  return fromVtkPolyData(f->GetOutput(), /*withPointData=*/false);
 }
 
 TriangleMesh decimateSurface(const TriangleMesh& mesh, int targetVertices) {
   if (targetVertices <= 0 || mesh.numVertices() <= targetVertices) return mesh;
   vtkNew<vtkQuadricDecimation> f;
-  f->SetInputData(toPolyData(mesh));
+  f->SetInputData(toVtkPolyData(mesh));
   f->SetTargetReduction(1.0 - double(targetVertices) / double(mesh.numVertices()));
   f->VolumePreservationOn();
   f->Update();
-  TriangleMesh out = fromPolyData(f->GetOutput());
+  TriangleMesh out = fromVtkPolyData(f->GetOutput(), /*withPointData=*/false);
   if (enclosedVolume(out) < 0) out.F.col(1).swap(out.F.col(2));
   return out;
 }
@@ -136,7 +98,7 @@ TriangleMesh decimateSurface(const TriangleMesh& mesh, int targetVertices) {
 Matrix4 icpTransform(const TriangleMesh& source, const TriangleMesh& target, bool similarity, int iterations,
                      int landmarks) {
   vtkNew<vtkIterativeClosestPointTransform> icp;
-  auto src = toPolyData(source), tgt = toPolyData(target);
+  auto src = toVtkPolyData(source), tgt = toVtkPolyData(target);
   icp->SetSource(src);
   icp->SetTarget(tgt);
   if (similarity) icp->GetLandmarkTransform()->SetModeToSimilarity();

@@ -1,0 +1,21 @@
+#pragma once
+// Conversion between the TriangleMesh value type and vtkPolyData, shared by mesh IO and by the
+// components that run VTK filters on meshes (grooming). This header includes VTK: include it
+// only in .cxx files of targets that link VTK.
+#include <vtkSmartPointer.h>
+
+#include "pssm/Common/TriangleMesh.h"
+
+class vtkPolyData;
+
+namespace pssm {
+
+/// Points (double), triangles and every point-data array of `mesh`. Throws InvalidArgument when
+/// an array's row count differs from the vertex count.
+vtkSmartPointer<vtkPolyData> toVtkPolyData(const TriangleMesh& mesh);
+
+/// Triangulates `polyData` (polygons only; vertices and lines are dropped). With
+/// `withPointData`, named point-data arrays with one tuple per point are carried over.
+TriangleMesh fromVtkPolyData(vtkPolyData* polyData, bool withPointData = true);
+
+}  // namespace pssm

@@ -18,29 +18,24 @@ struct SerialEigen {
 };
 }  // namespace
 
-Matrix deterministicTransposeProduct(const Matrix& A, const Matrix& B) {
+/// out = op(A) * B, computed in fixed column blocks of B so the result does not depend on the
+/// thread count; op(A) is A or A^T.
+template <class OpA>
+static Matrix blockedProduct(const OpA& opA, const Matrix& B) {
   SerialEigen serial;
-  Matrix out(A.cols(), B.cols());
+  Matrix out(opA.rows(), B.cols());
   const Eigen::Index blocks = (B.cols() + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static)
   for (Eigen::Index b = 0; b < blocks; ++b) {
     const Eigen::Index c0 = b * kBlock, n = std::min(kBlock, B.cols() - c0);
-    out.middleCols(c0, n).noalias() = A.transpose() * B.middleCols(c0, n);
+    out.middleCols(c0, n).noalias() = opA * B.middleCols(c0, n);
   }
   return out;
 }
 
-Matrix deterministicProduct(const Matrix& A, const Matrix& B) {
-  SerialEigen serial;
-  Matrix out(A.rows(), B.cols());
-  const Eigen::Index blocks = (B.cols() + kBlock - 1) / kBlock;
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index b = 0; b < blocks; ++b) {
-    const Eigen::Index c0 = b * kBlock, n = std::min(kBlock, B.cols() - c0);
-    out.middleCols(c0, n).noalias() = A * B.middleCols(c0, n);
-  }
-  return out;
-}
+Matrix deterministicTransposeProduct(const Matrix& A, const Matrix& B) { return blockedProduct(A.transpose(), B); }
+
+Matrix deterministicProduct(const Matrix& A, const Matrix& B) { return blockedProduct(A, B); }
 
 void MeanShapeModel::residuals(const Matrix& Y, Matrix& R) {
   const Vector mean = Y.rowwise().mean();

@@ -103,6 +103,8 @@ void writeCheckpoint(const std::string& path, const CheckpointData& d) {
         w.i64(std::int64_t(d.logRows.size()));
         for (const auto& r : d.logRows) w.str(r);
         w.vec(d.phaseSeconds);
+        w.vec(d.phaseCoverage);
+        w.vec(d.phaseCoverageMean);
       },
       /*binary=*/true);
 }
@@ -143,6 +145,10 @@ CheckpointData readCheckpoint(const std::string& path) {
   d.logRows.resize(std::size_t(r.count()));
   for (auto& s : d.logRows) s = r.str();
   d.phaseSeconds = r.vec();
+  if (in.peek() != std::char_traits<char>::eof()) {  // written since the coverage report
+    d.phaseCoverage = r.vec();
+    d.phaseCoverageMean = r.vec();
+  }
   return d;
 }
 

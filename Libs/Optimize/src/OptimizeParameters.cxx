@@ -74,6 +74,11 @@ void addScheduleTags(ParameterTable& t) {
   t.add("procrustes_interval", T::Int, "3", "Generalized Procrustes every this many iterations (0 = never).").atLeast(0);
   t.add("procrustes_scaling", T::Bool, "1", "Procrustes also removes scale (normalised to the geometric mean).");
   t.add("procrustes_rotation_translation", T::Bool, "1", "v6: Procrustes removes rotation and translation.");
+  t.add("initial_alignment", T::Bool, "1",
+        "Before the first particle: align every shape's surface to the first shape's (ICP from the centroids and "
+        "the principal axes) so that the first particle and the split directions fall on the same anatomy "
+        "whatever the pose; used when Procrustes removes rotation and translation, no transform_file or "
+        "point_files are given and there are two or more shapes.");
   t.add("relative_weighting", T::Double, "1", "Weight of the correspondence term in the optimization phase.").atLeast(0);
   t.add("initial_relative_weighting", T::Double, "0.05",
         "Weight of the correspondence term during initialization and adaptivity.")
@@ -251,6 +256,7 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   s.procrustesInterval = p.getInt("procrustes_interval");
   s.procrustesScaling = p.getBool("procrustes_scaling");
   s.procrustesRotationTranslation = p.getBool("procrustes_rotation_translation");
+  s.initialAlignment = p.getBool("initial_alignment");
   s.relativeWeighting = p.getDouble("relative_weighting");
   s.initialRelativeWeighting = p.getDouble("initial_relative_weighting");
   s.startingRegularization = p.getDouble("starting_regularization");

@@ -1,6 +1,8 @@
 #include "pssm/Optimize/OptimizeRun.h"
 
+#include <Eigen/LU>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "RunOutputs.h"
@@ -12,6 +14,8 @@
 #include "pssm/IO/ParticleFile.h"
 #include "pssm/Optimize/Checkpoint.h"
 #include "pssm/Optimize/ConsensusSplit.h"
+#include "pssm/Optimize/Coverage.h"
+#include "pssm/Optimize/SurfaceAlignment.h"
 #include "pssm/Particles/ImplicitSurfaceDomain.h"
 
 namespace fs = std::filesystem;
@@ -45,6 +49,7 @@ public:
 private:
   void setup();
   void plan();
+  void placeAlignedFirstParticles();
   CheckpointData snapshot(int phaseIndex) const;
   void restore(const CheckpointData& c);
   std::string checkpointPath() const { return (fs::path(s_.outputDir) / "checkpoint.bin").string(); }
@@ -65,7 +70,9 @@ private:
   std::vector<PlannedPhase> phases_;
   std::vector<std::string> logRows_;
   std::vector<double> phaseSeconds_;
+  std::vector<double> phaseCoverage_, phaseCoverageMean_;
   long totalIterations_ = 0;
+  double shapeSpaceUnit_ = 1.0;
 };
 
 template <unsigned D>
@@ -113,6 +120,9 @@ void Run<D>::setup() {
                               std::to_string(s_.numberOfParticles[std::size_t(dom % dps)]));
     for (int d : s_.fixedDomains) system_->setDomainFixed(d, true);
     system_->setAllLocalPositions(pos);
+  } else if (s_.initialAlignment && s_.transformFile.empty() && s_.procrustesInterval > 0 &&
+             s_.procrustesRotationTranslation && N >= 2) {
+    placeAlignedFirstParticles();
   } else {
     system_->initializeSingleParticle();
   }
@@ -121,7 +131,71 @@ void Run<D>::setup() {
       throw InvalidArgument("<fixed_landmarks>: domain " + std::to_string(dom) + " has no particle " + std::to_string(i));
     system_->setParticleFixed(dom, i, true);
   }
-  optimizer_ = std::make_unique<Optimizer<D>>(*system_);
+  OptimizerOptions oo;
+  // Shape-space coordinates in units of the inputs' voxel spacing (geometric mean of every
+  // domain's smallest spacing): the regularization alpha and the mean-energy pull are then the
+  // same for a cohort and for that cohort scaled with its images (1 mm voxels: millimetres, as in
+  // the reference). docs/algorithms/optimizer.md, "Units".
+  double logSpacing = 0;
+  for (int dom = 0; dom < system_->numDomains(); ++dom) logSpacing += std::log(system_->domain(dom).spacing());
+  shapeSpaceUnit_ = std::exp(logSpacing / system_->numDomains());
+  typename FeatureShapeMatrix<D>::FeatureList features{std::make_shared<PositionFeature<D>>(1.0 / shapeSpaceUnit_)};
+  optimizer_ = std::make_unique<Optimizer<D>>(*system_, oo, features);
+}
+
+template <unsigned D>
+void Run<D>::placeAlignedFirstParticles() {
+  const int N = system_->numShapes(), dps = system_->domainsPerShape();
+  constexpr std::size_t kSamples = 3000;
+  std::vector<std::vector<PointD<D>>> samples(std::size_t(system_->numDomains()));
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int dom = 0; dom < system_->numDomains(); ++dom)
+    samples[std::size_t(dom)] = system_->domain(dom).surfaceSamples(kSamples);
+  std::vector<PositionsD<D>> perShape(static_cast<std::size_t>(N));
+  for (int sh = 0; sh < N; ++sh) {
+    std::size_t rows = 0;
+    for (int d = 0; d < dps; ++d) rows += samples[std::size_t(system_->domainIndex(sh, d))].size();
+    PositionsD<D>& P = perShape[std::size_t(sh)];
+    P.resize(Eigen::Index(rows), int(D));
+    Eigen::Index r = 0;
+    for (int d = 0; d < dps; ++d)
+      for (const auto& q : samples[std::size_t(system_->domainIndex(sh, d))])
+        P.row(r++) = applyTransform<D>(system_->prefixTransform(sh), q).transpose();
+    if (P.rows() < Eigen::Index(D + 1))
+      throw InvalidArgument(s_.inputs[std::size_t(system_->domainIndex(sh, 0))] +
+                            ": too few valid surface points to align the shape");
+  }
+  const SurfaceAlignmentResult<D> al = alignSurfaces<D>(perShape, s_.procrustesScaling);
+  double worst = 0;
+  for (int sh = 0; sh < N; ++sh) {
+    system_->setProcrustesTransform(sh, al.toReference[std::size_t(sh)]);
+    worst = std::max(worst, al.rms[std::size_t(sh)]);
+    if (!al.converged[std::size_t(sh)])
+      log::warning(s_.inputs[std::size_t(system_->domainIndex(sh, 0))] + ": initial surface alignment did not converge in " +
+                   std::to_string(al.iterations[std::size_t(sh)]) + " iterations");
+  }
+  log::info("initial alignment: largest RMS surface distance to the first shape " + formatDouble(worst));
+  // First particle: shape 0's usual one; on every other shape the surface point nearest to its
+  // image under the alignment.
+  std::vector<PositionsD<D>> first(std::size_t(system_->numDomains()), PositionsD<D>(1, int(D)));
+  for (int d = 0; d < dps; ++d) {
+    const int dom0 = system_->domainIndex(0, d);
+    const PointD<D> p0 = system_->domain(dom0).firstParticle();
+    const PointD<D> w0 = applyTransform<D>(system_->localToWorld(0), p0);
+    first[std::size_t(dom0)].row(0) = p0.transpose();
+    for (int sh = 1; sh < N; ++sh) {
+      const int dom = system_->domainIndex(sh, d);
+      const TransformD<D> toLocal = system_->localToWorld(sh).inverse();
+      const PointD<D> target = applyTransform<D>(toLocal, w0);
+      const auto& cand = samples[std::size_t(dom)];
+      if (cand.empty()) throw InvalidArgument(s_.inputs[std::size_t(dom)] + ": no valid surface point for the first particle");
+      std::size_t best = 0;
+      for (std::size_t c = 1; c < cand.size(); ++c)
+        if ((cand[c] - target).squaredNorm() < (cand[best] - target).squaredNorm()) best = c;
+      first[std::size_t(dom)].row(0) = cand[best].transpose();
+    }
+  }
+  system_->setAllLocalPositions(first);
 }
 
 template <unsigned D>
@@ -217,6 +291,8 @@ CheckpointData Run<D>::snapshot(int phaseIndex) const {
   for (int sh = 0; sh < system_->numShapes(); ++sh) c.procrustes.push_back(system_->procrustesTransform(sh));
   c.logRows = logRows_;
   c.phaseSeconds = phaseSeconds_;
+  c.phaseCoverage = phaseCoverage_;
+  c.phaseCoverageMean = phaseCoverageMean_;
   return c;
 }
 
@@ -248,6 +324,8 @@ void Run<D>::restore(const CheckpointData& c) {
   st.iteration = c.iteration;
   logRows_ = c.logRows;
   phaseSeconds_ = c.phaseSeconds;
+  phaseCoverage_ = c.phaseCoverage;
+  phaseCoverageMean_ = c.phaseCoverageMean;
   totalIterations_ = c.totalIterations;
 }
 
@@ -267,6 +345,8 @@ RunSummary Run<D>::execute() {
     resumed = true;
   }
   phaseSeconds_.resize(phases_.size(), 0.0);
+  phaseCoverage_.resize(phases_.size(), 0.0);
+  phaseCoverageMean_.resize(phases_.size(), 0.0);
   RunSummary sum;
   sum.dimension = int(D);
   sum.shapes = system_->numShapes();
@@ -321,6 +401,16 @@ RunSummary Run<D>::execute() {
       return true;
     });
     if (interrupted) break;
+    {
+      const CoverageReport cov = measureCoverage<D>(*system_);
+      phaseCoverage_[std::size_t(pi)] = cov.worst;
+      phaseCoverageMean_[std::size_t(pi)] = cov.mean;
+      sum.finalCoverage = cov.worst;
+      sum.finalCoverageDomain = cov.worstDomain;
+      if (!logRows_.empty()) logRows_.back() += formatDouble17(cov.worst);
+      log::info(ph.settings.name + ": coverage " + formatDouble(cov.worst) + " mean spacings (worst: " +
+                inputStem(s_.inputs[std::size_t(std::max(cov.worstDomain, 0))]) + "), mean " + formatDouble(cov.mean));
+    }
     if (ph.splitRound > 0 && s_.saveInitSplits) {
       int n = system_->numParticles(0);
       detail::writeParticleFiles<D>(*system_, s_.inputs,
@@ -330,7 +420,8 @@ RunSummary Run<D>::execute() {
     }
   }
   for (std::size_t pi = 0; pi < phases_.size(); ++pi)
-    sum.phases.push_back({phases_[pi].settings.name, phases_[pi].settings.iterations, phaseSeconds_[pi]});
+    sum.phases.push_back({phases_[pi].settings.name, phases_[pi].settings.iterations, phaseSeconds_[pi],
+                          phaseCoverage_[pi], phaseCoverageMean_[pi]});
   for (int d = 0; d < system_->domainsPerShape(); ++d) sum.particles.push_back(system_->numParticles(d));
   sum.totalIterations = totalIterations_;
   sum.finalSamplingEnergy = last.samplingEnergy;

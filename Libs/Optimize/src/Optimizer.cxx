@@ -205,9 +205,37 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
       const double gnorm = g0.norm();
       if (!(gnorm > 0) || !std::isfinite(gnorm)) continue;
       double t = ts[std::size_t(i)];
-      if (t * gnorm > ev.maxStep) t /= std::pow(factor, std::ceil(std::log(t * gnorm / ev.maxStep) / std::log(factor)));
       bool moved = false;
       Point accepted = x;
+      if (options_.sufficientDecrease) {
+        // Unit-free backtracking: the step is t * sigma^2 * g (t dimensionless), at most the
+        // sampling term's safe step; accepted only with a sufficient decrease of the particle's
+        // energy, E(x') - E(x) <= c * g.(x' - x) (Armijo). With c = 1/2 no step goes past the
+        // minimum of a quadratic model, so the stiff correspondence pull cannot oscillate.
+        const double unit = sigma * sigma;
+        if (t * unit * gnorm > ev.maxStep) t = ev.maxStep / (unit * gnorm);
+        for (int trial = 0; trial < options_.maxStepTrials; ++trial) {
+          const Point step = -t * unit * g0;
+          const StepResult<D> res = domain.move(x, step);
+          if (res.status == StepStatus::Rejected) {
+            ++slot.rejected;
+            t *= options_.backtrackFactor;
+            continue;
+          }
+          const Point delta = res.position - x;
+          const double e1 = entropy.energy(res.position, nbs, sigma) +
+                            phase.weight * (gc.dot(delta) + 0.5 * delta.dot(hc * delta));
+          if (e1 - ev.energy <= options_.armijo * g0.dot(delta) && delta.squaredNorm() > 0) {
+            accepted = res.position;
+            moved = true;
+            t = std::min(factor * t, options_.maxTimeStep);
+            break;
+          }
+          t *= options_.backtrackFactor;
+        }
+        t = std::max(t, options_.minTimeStep);
+      } else {
+      if (t * gnorm > ev.maxStep) t /= std::pow(factor, std::ceil(std::log(t * gnorm / ev.maxStep) / std::log(factor)));
       for (int trial = 0; trial < options_.maxStepTrials; ++trial) {
         const Point step = -t * g0;
         const StepResult<D> res = domain.move(x, step);
@@ -235,6 +263,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
         accepted = res.position;  // accept anyway (reference behaviour at the minimum step)
         moved = true;
         break;
+      }
       }
       ts[std::size_t(i)] = t;
       timeSum += t;

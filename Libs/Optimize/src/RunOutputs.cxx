@@ -11,14 +11,14 @@ namespace fs = std::filesystem;
 namespace pssm::detail {
 
 std::string energyLogHeader() {
-  return "phase,iteration,sampling_energy,correspondence_energy,total_energy,alpha,mean_step,rejected";
+  return "phase,iteration,sampling_energy,correspondence_energy,total_energy,alpha,mean_step,rejected,coverage";
 }
 
 std::string energyLogRow(const IterationRecord& r) {
   std::ostringstream o;
   o << r.phase << ',' << r.iteration << ',' << formatDouble17(r.samplingEnergy) << ','
     << formatDouble17(r.correspondenceEnergy) << ',' << formatDouble17(r.totalEnergy) << ','
-    << formatDouble17(r.alpha) << ',' << formatDouble17(r.meanStep) << ',' << r.rejected;
+    << formatDouble17(r.alpha) << ',' << formatDouble17(r.meanStep) << ',' << r.rejected << ',';  // coverage: filled at a phase's end
   return o.str();
 }
 
@@ -116,10 +116,12 @@ void writeSummary(const std::string& path, const Parameters& params, const RunSu
   for (std::size_t i = 0; i < s.phases.size(); ++i)
     o << (i ? "," : "") << "\n    {\"name\": " << jsonString(s.phases[i].name)
       << ", \"iterations\": " << s.phases[i].iterations << ", \"seconds\": " << formatDouble(s.phases[i].seconds)
-      << "}";
+      << ", \"coverage\": " << formatDouble(s.phases[i].coverage)
+      << ", \"coverage_mean\": " << formatDouble(s.phases[i].coverageMean) << "}";
   o << "\n  ],\n  \"final_sampling_energy\": " << formatDouble17(s.finalSamplingEnergy)
     << ",\n  \"final_correspondence_energy\": " << formatDouble17(s.finalCorrespondenceEnergy)
-    << ",\n  \"final_alpha\": " << formatDouble17(s.finalAlpha) << "\n}\n";
+    << ",\n  \"final_alpha\": " << formatDouble17(s.finalAlpha)
+    << ",\n  \"final_coverage\": " << formatDouble(s.finalCoverage) << "\n}\n";
   const std::string text = o.str();
   writeFileAtomically(path, [&](std::ostream& out) { out << text; });
 }

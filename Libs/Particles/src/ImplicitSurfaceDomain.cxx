@@ -523,6 +523,24 @@ typename ImplicitSurfaceDomain<D>::Point ImplicitSurfaceDomain<D>::firstParticle
   throw NumericalError("implicit surface domain: no zero-crossing point satisfies the constraints");
 }
 
+template <unsigned D>
+std::vector<typename ImplicitSurfaceDomain<D>::Point> ImplicitSurfaceDomain<D>::surfaceSamples(std::size_t maxCount) const {
+  const std::size_t n = crossings_.size(), take = std::min(n, std::max<std::size_t>(maxCount, 1));
+  std::vector<Point> out;
+  out.reserve(take);
+  std::array<int, D> k{};
+  for (std::size_t j = 0; j < take; ++j) {
+    std::size_t rest = crossings_[j * n / take];
+    for (unsigned a = 0; a < D; ++a) {
+      k[a] = int(rest % std::size_t(geometry_.size[a]));
+      rest /= std::size_t(geometry_.size[a]);
+    }
+    Point p;
+    if (tryProject(geometry_.physicalPoint(k), p) && this->isValid(p)) out.push_back(p);
+  }
+  return out;
+}
+
 template class ImplicitSurfaceDomain<2>;
 template class ImplicitSurfaceDomain<3>;
 

@@ -25,6 +25,7 @@ struct CheckpointData {
   std::vector<Matrix> procrustes;  ///< per shape, (D+1) x (D+1)
   std::vector<std::string> logRows;
   std::vector<double> phaseSeconds;
+  std::vector<double> phaseCoverage, phaseCoverageMean;  ///< per phase done (coverage at its end)
 };
 
 void writeCheckpoint(const std::string& path, const CheckpointData& data);

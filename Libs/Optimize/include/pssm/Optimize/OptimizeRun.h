@@ -23,6 +23,8 @@ struct PhaseTiming {
   std::string name;
   int iterations = 0;
   double seconds = 0;
+  double coverage = 0;      ///< worst domain's coverage at the phase's end (pssm/Optimize/Coverage.h)
+  double coverageMean = 0;  ///< mean over domains
 };
 
 struct RunSummary {
@@ -32,6 +34,8 @@ struct RunSummary {
   std::vector<PhaseTiming> phases;
   double finalSamplingEnergy = 0, finalCorrespondenceEnergy = 0, finalAlpha = 0;
   long totalIterations = 0;
+  double finalCoverage = 0;   ///< worst domain's coverage of the final particles
+  int finalCoverageDomain = -1;
   bool interrupted = false;  ///< stopAfterIterations reached
   std::vector<std::string> localFiles, worldFiles;
 };

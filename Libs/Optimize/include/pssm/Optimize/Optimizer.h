@@ -68,6 +68,11 @@ struct OptimizerOptions {
   double virtualParticleWeight = 1.0; ///< weight of the constraint (virtual) particles
   double timeStepFactor = 1.1;        ///< step growth/shrink factor
   int maxStepTrials = 60;
+  bool sufficientDecrease = true;     ///< unit-free steps with an Armijo test (false: the reference's rule)
+  double armijo = 0.5;                ///< c of the sufficient-decrease test
+  double backtrackFactor = 0.5;       ///< t multiplier after a refused step
+  double maxTimeStep = 10.0;          ///< ceiling of the dimensionless time step
+  double minTimeStep = 1e-6;          ///< floor of the dimensionless time step
 };
 
 template <unsigned D>

@@ -67,6 +67,8 @@ public:
   bool isInside(const Point& x) const override;
   double clampStep(const Point& x, const Point& step) const override;
   Point firstParticle() const override;
+  /// The zero-crossing voxels projected onto the surface (an even subsample when more).
+  std::vector<Point> surfaceSamples(std::size_t maxCount) const override;
   Point lowerBound() const override { return lower_; }
   Point upperBound() const override { return upper_; }
   double spacing() const override { return minSpacing_; }

@@ -1,4 +1,5 @@
 #pragma once
+#include <vector>
 // The surface particles of one shape (one anatomy) live on. Abstract so that mesh and contour
 // domains can be added beside ImplicitSurfaceDomain without changing the particle system or the
 // optimizer. All methods are const and thread-safe: a domain is read-only after construction.
@@ -64,6 +65,10 @@ public:
   /// A deterministic valid surface point (inside, constraints satisfied) to start splitting
   /// from. Throws NumericalError when the surface has none.
   virtual Point firstParticle() const = 0;
+  /// Points on the surface (valid under the constraints) that cover it at about the domain's
+  /// resolution, in a fixed order; at most maxCount (an even subsample of all). Used to measure
+  /// how well particles cover the surface (pssm/Optimize/Coverage.h).
+  virtual std::vector<Point> surfaceSamples(std::size_t maxCount) const = 0;
   /// Axis-aligned bounding box of the sampled region (physical).
   virtual Point lowerBound() const = 0;
   virtual Point upperBound() const = 0;

@@ -1,0 +1,30 @@
+#pragma once
+// Pose of every shape before any particle exists (issue 9: correspondences must not depend on
+// how the shapes sit). Generalized Procrustes needs corresponding particles (at least 10), so
+// the first split rounds would otherwise compare shapes in their image frames: a rotated shape
+// gets its first particle and its split directions on another part of the anatomy, and those
+// choices are never undone. From surface samples (SurfaceDomain::surfaceSamples) every shape is
+// aligned to shape 0 by ICP (nearest sample pairs, least-squares similarity or rigid fit), started
+// from the identity about the centroids and from every proper principal-axes match; the start
+// with the lowest symmetric RMS distance wins (ties: the earlier start, identity first).
+// docs/algorithms/optimizer.md, "Initial alignment".
+#include <vector>
+
+#include "pssm/Particles/Geometry.h"
+
+namespace pssm {
+
+template <unsigned D>
+struct SurfaceAlignmentResult {
+  std::vector<TransformD<D>> toReference;  ///< per shape: its frame -> shape 0's (shape 0: identity)
+  std::vector<double> rms;                 ///< symmetric RMS sample distance after alignment
+  std::vector<int> iterations;             ///< ICP iterations of the winning start
+  std::vector<bool> converged;             ///< relative RMS change fell below the tolerance
+};
+
+/// samples[s]: n_s x D surface points of shape s (n_s >= D + 1). scaling: similarity, else rigid.
+template <unsigned D>
+SurfaceAlignmentResult<D> alignSurfaces(const std::vector<PositionsD<D>>& samples, bool scaling,
+                                        int maxIterations = 60, double tolerance = 1e-7);
+
+}  // namespace pssm

@@ -1,0 +1,183 @@
+#include "pssm/Optimize/SurfaceAlignment.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "PointGrid.h"
+#include "pssm/Common/Exceptions.h"
+
+namespace pssm {
+
+namespace {
+template <unsigned D>
+struct Similarity {
+  double s = 1;
+  MatrixD<D> R = MatrixD<D>::Identity();
+  PointD<D> t = PointD<D>::Zero();
+  PointD<D> operator()(const PointD<D>& x) const { return s * (R * x) + t; }
+};
+
+/// Least-squares similarity (Umeyama) mapping rows of A onto rows of B; det R = +1.
+template <unsigned D>
+Similarity<D> fit(const PositionsD<D>& A, const PositionsD<D>& B, bool scaling) {
+  const PointD<D> ca = A.colwise().mean().transpose(), cb = B.colwise().mean().transpose();
+  MatrixD<D> C = MatrixD<D>::Zero();
+  double va = 0;
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    const PointD<D> a = A.row(i).transpose() - ca, b = B.row(i).transpose() - cb;
+    C += b * a.transpose();
+    va += a.squaredNorm();
+  }
+  Eigen::JacobiSVD<MatrixD<D>> svd(C, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  MatrixD<D> S = MatrixD<D>::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) S(D - 1, D - 1) = -1;
+  Similarity<D> T;
+  T.R = svd.matrixU() * S * svd.matrixV().transpose();
+  T.s = scaling && va > 0 ? (svd.singularValues().asDiagonal() * S).trace() / va : 1.0;
+  T.t = cb - T.s * (T.R * ca);
+  return T;
+}
+
+template <unsigned D>
+double extentOf(const PositionsD<D>& P) {
+  return (P.colwise().maxCoeff() - P.colwise().minCoeff()).maxCoeff();
+}
+
+template <unsigned D>
+struct Icp {
+  const PositionsD<D>& ref;
+  const detail::PointGrid<D>& refGrid;
+  bool scaling;
+  int maxIterations;
+  double tolerance;
+
+  /// ICP of `src` onto ref from T; returns the RMS of the last pairing.
+  double run(const PositionsD<D>& src, Similarity<D>& T, int& iterations, bool& converged) const {
+    PositionsD<D> matched(src.rows(), int(D));
+    double previous = std::numeric_limits<double>::infinity(), rms = previous;
+    converged = false;
+    for (iterations = 0; iterations < maxIterations; ++iterations) {
+      double sum = 0;
+      for (Eigen::Index i = 0; i < src.rows(); ++i) {
+        const auto [d, j] = refGrid.nearest(T(src.row(i).transpose()));
+        matched.row(i) = ref.row(j);
+        sum += d * d;
+      }
+      rms = std::sqrt(sum / double(src.rows()));
+      if (std::isfinite(previous) && std::abs(previous - rms) <= tolerance * std::max(previous, 1e-300)) {
+        converged = true;
+        break;
+      }
+      previous = rms;
+      T = fit<D>(src, matched, scaling);
+    }
+    return rms;
+  }
+};
+
+/// Principal axes (columns, eigenvalues ascending) of the centred points.
+template <unsigned D>
+MatrixD<D> axesOf(const PositionsD<D>& P, const PointD<D>& c) {
+  MatrixD<D> C = MatrixD<D>::Zero();
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const PointD<D> d = P.row(i).transpose() - c;
+    C += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<MatrixD<D>> eig(C);
+  return eig.eigenvectors();
+}
+
+template <unsigned D>
+double rmsTo(const PositionsD<D>& P, const detail::PointGrid<D>& grid) {
+  double sum = 0;
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const double d = grid.nearest(P.row(i).transpose()).first;
+    sum += d * d;
+  }
+  return std::sqrt(sum / double(std::max<Eigen::Index>(P.rows(), 1)));
+}
+}  // namespace
+
+template <unsigned D>
+SurfaceAlignmentResult<D> alignSurfaces(const std::vector<PositionsD<D>>& samples, bool scaling, int maxIterations,
+                                        double tolerance) {
+  const std::size_t N = samples.size();
+  SurfaceAlignmentResult<D> out;
+  out.toReference.assign(N, TransformD<D>::Identity());
+  out.rms.assign(N, 0.0);
+  out.iterations.assign(N, 0);
+  out.converged.assign(N, true);
+  if (N == 0) return out;
+  for (std::size_t s = 0; s < N; ++s)
+    if (samples[s].rows() < Eigen::Index(D + 1))
+      throw InvalidArgument("surface alignment: shape " + std::to_string(s) + " has " +
+                            std::to_string(samples[s].rows()) + " surface samples, fewer than " + std::to_string(D + 1));
+  const PositionsD<D>& ref = samples[0];
+  double extent = extentOf<D>(ref);
+  for (const auto& P : samples) extent = std::max(extent, extentOf<D>(P));
+  const double cell = std::max(extentOf<D>(ref), 1e-12) / std::sqrt(double(ref.rows()));
+  const PointD<D> cr = ref.colwise().mean().transpose();
+  const MatrixD<D> Ar = axesOf<D>(ref, cr);
+  const double vr = (ref.rowwise() - cr.transpose()).squaredNorm() / double(ref.rows());
+  // sign patterns of the principal axes that keep det = +1
+  std::vector<MatrixD<D>> flips;
+  for (unsigned m = 0; m < (1u << D); ++m) {
+    MatrixD<D> F = MatrixD<D>::Identity();
+    for (unsigned a = 0; a < D; ++a)
+      if (m & (1u << a)) F(a, a) = -1;
+    if (F.determinant() > 0) flips.push_back(F);
+  }
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long sl = 1; sl < long(N); ++sl) {
+    const std::size_t s = std::size_t(sl);
+    // the reference grid must span this shape's samples too wherever ICP moves them
+    const detail::PointGrid<D> refGrid(ref, cell, 4 * extent + 1e-12);
+    const Icp<D> icp{ref, refGrid, scaling, maxIterations, tolerance};
+    const PositionsD<D>& src = samples[s];
+    const PointD<D> cs = src.colwise().mean().transpose();
+    const MatrixD<D> As = axesOf<D>(src, cs);
+    const double vs = (src.rowwise() - cs.transpose()).squaredNorm() / double(src.rows());
+    const double s0 = scaling && vs > 0 ? std::sqrt(vr / vs) : 1.0;
+    std::vector<Similarity<D>> starts;
+    Similarity<D> id;
+    id.s = s0;
+    id.t = cr - s0 * cs;
+    starts.push_back(id);
+    for (const auto& F : flips) {
+      Similarity<D> T;
+      T.s = s0;
+      T.R = Ar * F * As.transpose();
+      T.t = cr - s0 * (T.R * cs);
+      starts.push_back(T);
+    }
+    const double cellS = std::max(extentOf<D>(src), 1e-12) / std::sqrt(double(src.rows()));
+    double best = std::numeric_limits<double>::infinity();
+    for (auto T : starts) {
+      int it = 0;
+      bool conv = false;
+      icp.run(src, T, it, conv);
+      // symmetric score: src -> ref and ref -> src (a shape must not hide inside a larger one)
+      PositionsD<D> moved(src.rows(), int(D));
+      for (Eigen::Index i = 0; i < src.rows(); ++i) moved.row(i) = T(src.row(i).transpose()).transpose();
+      const detail::PointGrid<D> movedGrid(moved, cellS * T.s, 4 * extent + 1e-12);
+      const double score = 0.5 * (rmsTo<D>(moved, refGrid) + rmsTo<D>(ref, movedGrid));
+      if (score < best * (1 - 1e-9)) {
+        best = score;
+        TransformD<D> M = TransformD<D>::Identity();
+        M.template topLeftCorner<int(D), int(D)>() = T.s * T.R;
+        M.template topRightCorner<int(D), 1>() = T.t;
+        out.toReference[s] = M;
+        out.rms[s] = score;
+        out.iterations[s] = it;
+        out.converged[s] = conv;
+      }
+    }
+  }
+  return out;
+}
+
+template SurfaceAlignmentResult<2> alignSurfaces<2>(const std::vector<PositionsD<2>>&, bool, int, double);
+template SurfaceAlignmentResult<3> alignSurfaces<3>(const std::vector<PositionsD<3>>&, bool, int, double);
+
+}  // namespace pssm

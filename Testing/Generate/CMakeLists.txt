@@ -1,5 +1,5 @@
 pssm_add_gtest(NAME pssmGenerateTests
-  SOURCES GenerateTest.cxx GeometryTest.cxx
+  SOURCES GenerateTest.cxx GeometryTest.cxx FingersTest.cxx
   LIBS ParticleSSM::Generate ParticleSSM::IO
   LABEL unit)
 pssm_add_gtest(NAME pssmGenerateCliTests

@@ -88,7 +88,7 @@ TEST_F(GenerateCli, EveryBadFileExitsTwoNamingFileAndLineAndWritesNothing) {
     EXPECT_FALSE(fs::exists(dir_ / "out")) << path;
     ++files;
   }
-  EXPECT_GE(files, 13);  // family-specific checks; the generic classes are in Testing/BadParameters
+  EXPECT_GE(files, 17);  // family-specific checks; the generic classes are in Testing/BadParameters
 }
 
 TEST_F(GenerateCli, BadFlagsExitTwo) {
@@ -107,7 +107,7 @@ TEST_F(GenerateCli, BadFlagsExitTwo) {
 }
 
 TEST_F(GenerateCli, SameSeedGivesByteIdenticalFilesWhateverTheThreads) {
-  for (const char* family : {"ellipsoid", "box_bump_2d", "coffee_bean"}) {
+  for (const char* family : {"ellipsoid", "box_bump_2d", "coffee_bean", "fingers_2d", "fingers_3d"}) {
     const std::string base = std::string("--family ") + family + " --count 3 -q --seed 5 --output-dir ";
     ASSERT_EQ(run(base + (dir_ / family / "a").string() + " --threads 1").code, 0);
     ASSERT_EQ(run(base + (dir_ / family / "b").string() + " --threads 2").code, 0);
@@ -179,4 +179,44 @@ TEST_F(GenerateCli, SavedParametersReproduceTheCohort) {
   const ToolRun r = run(own.string() + " -q --force --seed 3 --output-dir " + (dir_ / "a").string());
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(slurp(own), before);
+}
+
+TEST_F(GenerateCli, FingersWithOverlappingFingersExitTwoWithTheExactMessage) {
+  const fs::path params = dir_ / "p.xml";
+  std::ofstream(params) << "<family>fingers_2d</family>\n<finger_pitch>12</finger_pitch>\n";
+  const ToolRun r = run(params.string() + " --output-dir " + (dir_ / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(params.string() + ":2: tag <finger_pitch>: fingers of radius up to 6.5 at pitch 12 leave a gap "
+                                         "of -1 at their bases, below <finger_min_gap> 2.5 (the fingers would overlap "
+                                         "or nearly touch)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+  // valid parameters whose every drawn layout converges: exit 2 naming the shape, nothing written
+  const ToolRun d = run("--family fingers_3d --output-dir " + (dir_ / "out").string() + " --validate");
+  EXPECT_EQ(d.code, 0) << d.err;
+  std::ofstream(params) << "<family>fingers_3d</family>\n<finger_radius>6.5 6.5</finger_radius>\n"
+                           "<finger_spread>-4</finger_spread>\n<finger_angle_range>1</finger_angle_range>\n";
+  const ToolRun bad = run(params.string() + " --output-dir " + (dir_ / "out").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("shape fingers_3d_000: no valid finger layout in 1000 draws (last: fingers "), std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(GenerateCli, FingersCohortFilesAndColumns) {
+  const ToolRun r = run(std::string(PSSM_SOURCE_DIR) + "/Testing/Generate/data/fingers_2d.xml -q --count 2 --output-dir " +
+                        (dir_ / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string csv = slurp(dir_ / "out" / "cohort.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "name,group,finger_length_1,finger_radius_1,finger_angle_1,finger_curl_1,finger_length_2,finger_radius_2,"
+            "finger_angle_2,finger_curl_2,finger_length_3,finger_radius_3,finger_angle_3,finger_curl_3,finger_length_4,"
+            "finger_radius_4,finger_angle_4,finger_curl_4,min_gap,segmentation,particles");
+  EXPECT_EQ(pssm::readParticles((dir_ / "out" / "fingers_2d_001.particles").string(), 2).rows(), 256);
+  const pssm::ImageInfo info = pssm::readImageInfo((dir_ / "out" / "fingers_2d_000.nrrd").string());
+  EXPECT_EQ(info.dimension, 2u);
+  const std::string summary = slurp(dir_ / "out" / "cohort-summary.txt");
+  EXPECT_NE(summary.find("\nground_truth_points 256\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\nfinger_redraws "), std::string::npos) << summary;
 }

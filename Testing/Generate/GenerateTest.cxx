@@ -63,7 +63,8 @@ TEST(FDistribution, TargetR2AndBadArguments) {
 }
 
 TEST(Cohort, SameSeedSameDrawsDifferentSeedDifferent) {
-  for (const char* family : {"ellipsoid", "torus", "longitudinal_torus", "box_bump_2d", "box_bump_3d", "coffee_bean"}) {
+  for (const char* family : {"ellipsoid", "torus", "longitudinal_torus", "box_bump_2d", "box_bump_3d", "coffee_bean",
+                             "fingers_2d", "fingers_3d"}) {
     const Cohort a = drawCohort(optionsFor(family, {{"seed", "7"}}));
     const Cohort b = drawCohort(optionsFor(family, {{"seed", "7"}}));
     const Cohort c = drawCohort(optionsFor(family, {{"seed", "8"}}));

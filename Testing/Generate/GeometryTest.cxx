@@ -95,9 +95,10 @@ TEST(Voxelize, BoxBumpAreaAndVolume) {
 }
 
 TEST(Voxelize, GroundTruthWithinOneVoxelOfTheBoundary) {
-  for (const char* family : {"sphere", "ellipsoid", "torus", "longitudinal_torus", "box_bump_2d", "box_bump_3d", "coffee_bean"}) {
+  for (const char* family : {"sphere", "ellipsoid", "torus", "longitudinal_torus", "box_bump_2d", "box_bump_3d", "coffee_bean",
+                             "fingers_2d", "fingers_3d"}) {
     const Cohort c = drawCohort(optionsFor(family, {{"count", "3"}, {"sphere_radii", "6 9 12"}, {"slots", "2"},
-                                                    {"spacing", "1.25"}}));
+                                                    {"spacing", "1.25"}, {"finger_curl", "-20 20"}}));
     for (size_t k = 0; k < c.shapes.size(); ++k) {
       const auto seg = voxelize(c, k);
       const auto& pts = c.shapes[k].points;

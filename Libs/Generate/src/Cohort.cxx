@@ -16,7 +16,8 @@ namespace {
 const std::pair<Family, const char*> kFamilies[] = {
     {Family::Sphere, "sphere"},         {Family::Ellipsoid, "ellipsoid"},     {Family::Torus, "torus"},
     {Family::LongitudinalTorus, "longitudinal_torus"}, {Family::BoxBump2D, "box_bump_2d"},
-    {Family::BoxBump3D, "box_bump_3d"}, {Family::CoffeeBean, "coffee_bean"}};
+    {Family::BoxBump3D, "box_bump_3d"}, {Family::CoffeeBean, "coffee_bean"},
+    {Family::Fingers2D, "fingers_2d"},  {Family::Fingers3D, "fingers_3d"}};
 
 // One value for every axis or one per axis.
 double perAxis(const std::vector<double>& v, int axis, double fallback) {
@@ -144,6 +145,8 @@ Cohort drawCohort(const GenerateOptions& o) {
     case Family::BoxBump2D:
     case Family::BoxBump3D: drawBoxBumps(o, rng, c); break;
     case Family::CoffeeBean: drawCoffeeBeans(o, rng, c); break;
+    case Family::Fingers2D:
+    case Family::Fingers3D: drawFingers(o, rng, c); break;
   }
   if (c.shapes.empty()) throw InvalidArgument("the cohort has no shapes");
   c.grid = makeGrid(o, c);

@@ -9,27 +9,11 @@
 namespace pssm::generate {
 
 using detail::centerOf;
+using detail::allocate;
+using detail::gridCounts;
 using detail::num;
 
 namespace {
-
-// Split n points over pieces proportionally to `weights` (largest remainder; ties to the first).
-std::vector<int> allocate(int n, const std::vector<double>& weights) {
-  double total = 0;
-  for (double w : weights) total += w;
-  std::vector<int> counts(weights.size());
-  std::vector<std::pair<double, size_t>> remainders;
-  int used = 0;
-  for (size_t i = 0; i < weights.size(); ++i) {
-    const double exact = n * weights[i] / total;
-    counts[i] = static_cast<int>(std::floor(exact));
-    used += counts[i];
-    remainders.push_back({-(exact - counts[i]), i});
-  }
-  std::stable_sort(remainders.begin(), remainders.end());
-  for (size_t i = 0; used < n && i < remainders.size(); ++i, ++used) counts[remainders[i].second] += 1;
-  return counts;
-}
 
 PointMatrix contourPoints2D(const BoxBump<2>& s, int n) {
   const double A = s.halfExtents()[0], B = s.halfExtents()[1], rho = s.bumpRadius();
@@ -55,13 +39,6 @@ PointMatrix contourPoints2D(const BoxBump<2>& s, int n) {
       }
     }
   return p;
-}
-
-// Grid of nu x nv points at fractions (i + 1/2)/nu, (j + 1/2)/nv of a rectangle.
-void gridCounts(int n, double w, double h, int& nu, int& nv) {
-  nu = std::max(1, static_cast<int>(std::lround(std::sqrt(n * w / h))));
-  nv = std::max(1, static_cast<int>(std::lround(static_cast<double>(n) / nu)));
-  if (n == 0) nu = nv = 0;
 }
 
 PointMatrix surfacePoints3D(const BoxBump<3>& s, int n) {

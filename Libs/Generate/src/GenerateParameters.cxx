@@ -1,6 +1,7 @@
 #include "pssm/Generate/GenerateParameters.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pssm::generate {
 
@@ -112,6 +113,40 @@ void addFamilies(ParameterTable& t) {
   t.add("slot_width_min", PT::Double, "2", "coffee_bean: widths below this are drawn again.").range(1e-6, kInf);
   t.add("ridge_min_gap", PT::Double, "2", "coffee_bean: minimum ridge width between two slots (redrawn otherwise).")
       .atLeast(0);
+  t.add("finger_count", PT::Int, "4", "fingers_2d/3d: number of fingers K along the palm's top edge.").range(1, 12);
+  t.add("palm_size", PT::DoubleList, "90 70 20",
+        "fingers_2d/3d: full extents of the palm (x y [z]); fingers_2d uses the first two. 3D: the palm is a slab "
+        "whose rim is rounded with half the thickness.")
+      .range(1e-6, kInf);
+  t.add("palm_corner_radius", PT::Double, "8", "fingers_2d: radius of the palm's four rounded corners (3D: half the thickness).")
+      .atLeast(0);
+  t.add("finger_pitch", PT::Double, "16",
+        "fingers_2d/3d: distance along x between the bases of neighbouring fingers (bases centred on the palm).")
+      .range(1e-6, kInf);
+  t.add("finger_length", PT::DoubleList, "45 65",
+        "fingers_2d/3d: 'min max' of each finger's axis length (base to tip centre), drawn ~ U(min, max); 2 values, "
+        "or 2 per group.")
+      .range(1e-6, kInf);
+  t.add("finger_radius", PT::DoubleList, "5 6.5",
+        "fingers_2d/3d: 'min max' of each finger's radius (half width), ~ U(min, max); 2 values, or 2 per group.")
+      .range(1e-6, kInf);
+  t.add("finger_spread", PT::DoubleList, "10",
+        "fingers_2d/3d: degrees between the nominal directions of neighbouring fingers (a fan around +y); one value, "
+        "or one per group.");
+  t.add("finger_angle_range", PT::DoubleList, "5",
+        "fingers_2d/3d: each finger's angle ~ U(nominal - range, nominal + range) degrees; one value, or one per group.")
+      .atLeast(0);
+  t.add("finger_curl", PT::DoubleList, "0 0",
+        "fingers_2d/3d: 'min max' of each finger's total in-plane bend (degrees, counterclockwise positive) from base "
+        "to tip, ~ U(min, max); 2 values, or 2 per group. 0 0 = straight fingers.");
+  t.add("finger_min_gap", PT::Double, "2.5",
+        "fingers_2d/3d: smallest allowed distance between the surfaces of two fingers; layouts below it are drawn "
+        "again.")
+      .range(1e-6, kInf);
+  t.add("finger_blend_radius", PT::Double, "1",
+        "fingers_2d/3d: radius k of the polynomial smooth union of each finger with the palm (0 = plain union, with "
+        "creases at the finger bases); at most <finger_min_gap> / 2.5.")
+      .atLeast(0);
 }
 
 bool oneOf(const std::string& v, std::initializer_list<const char*> allowed) {
@@ -160,6 +195,102 @@ void checkGeneral(const Parameters& p, Family f, Issues& out) {
   if (p.getInt("groups") > count)
     out.push_back(p.issue("groups", "tag <groups> " + std::to_string(p.getInt("groups")) + " exceeds the " +
                                         std::to_string(count) + " shapes"));
+}
+
+// The first of `keys` the file gives (a check that involves several tags points at one of them).
+std::string blame(const Parameters& p, std::initializer_list<const char*> keys) {
+  for (const char* k : keys)
+    if (p.given(k)) return k;
+  return *keys.begin();
+}
+
+// Worst cases over every group's ranges, so that a valid file never needs endless redraws for
+// geometric reasons the parameters alone decide.
+void checkFingers(const Parameters& p, Family f, Issues& out) {
+  const int d = familyDimension(f), groups = p.getInt("groups"), K = p.getInt("finger_count");
+  const auto palm = p.getDoubleList("palm_size");
+  if (static_cast<int>(palm.size()) < d) {
+    out.push_back(p.issue("palm_size", "tag <palm_size> needs " + std::to_string(d) + " values"));
+    return;
+  }
+  const size_t before = out.size();
+  checkBlocks(p, "finger_length", 2, groups, out);
+  checkBlocks(p, "finger_radius", 2, groups, out);
+  checkBlocks(p, "finger_curl", 2, groups, out);
+  checkBlocks(p, "finger_spread", 1, groups, out);
+  checkBlocks(p, "finger_angle_range", 1, groups, out);
+  if (out.size() != before) return;
+  const auto length = p.getDoubleList("finger_length"), radius = p.getDoubleList("finger_radius"),
+             curl = p.getDoubleList("finger_curl"), spread = p.getDoubleList("finger_spread"),
+             range = p.getDoubleList("finger_angle_range");
+  for (const char* key : {"finger_length", "finger_radius", "finger_curl"}) {
+    const auto v = p.getDoubleList(key);
+    for (size_t i = 0; i + 1 < v.size(); i += 2)
+      if (v[i] > v[i + 1]) {
+        out.push_back(p.issue(key, "tag <" + std::string(key) + ">: min " + formatDouble(v[i]) + " exceeds max " +
+                                       formatDouble(v[i + 1])));
+        return;
+      }
+  }
+  double lMin = kInf, rMax = 0, curlMax = 0, angleMax = 0;
+  for (size_t i = 0; i < length.size(); i += 2) lMin = std::min(lMin, length[i]);
+  for (size_t i = 1; i < radius.size(); i += 2) rMax = std::max(rMax, radius[i]);
+  for (double c : curl) curlMax = std::max(curlMax, std::fabs(c));
+  for (size_t g = 0; g < spread.size() || g < range.size(); ++g) {
+    const double s = spread[std::min(g, spread.size() - 1)], r = range[std::min(g, range.size() - 1)];
+    angleMax = std::max(angleMax, 0.5 * (K - 1) * std::fabs(s) + r);
+  }
+  const double W = 0.5 * palm[0], H = 0.5 * palm[1];
+  const double rho = d == 2 ? p.getDouble("palm_corner_radius") : 0.5 * palm[2];
+  const double pitch = p.getDouble("finger_pitch"), gap = p.getDouble("finger_min_gap");
+  if (d == 2 && !(rho < std::min(W, H)))
+    out.push_back(p.issue("palm_corner_radius", "tag <palm_corner_radius> " + formatDouble(rho) +
+                                                    " must be below half the smaller palm extent " +
+                                                    formatDouble(std::min(W, H))));
+  if (d == 3 && !(rMax < rho))
+    out.push_back(p.issue("finger_radius", "tag <finger_radius>: a finger radius up to " + formatDouble(rMax) +
+                                               " must be below the palm's half thickness " + formatDouble(rho)));
+  if (!(2 * rMax < 2 * H - rho))
+    out.push_back(p.issue("finger_radius", "tag <finger_radius>: a finger of radius up to " + formatDouble(rMax) +
+                                               " does not fit below the palm's top edge (palm height " +
+                                               formatDouble(2 * H) + ")"));
+  if (angleMax + curlMax > 75) {
+    const std::string key = blame(p, {"finger_angle_range", "finger_spread", "finger_curl", "finger_count"});
+    out.push_back(p.issue(key,
+                          "tag <" + key + ">: a finger may point " + formatDouble(angleMax + curlMax) +
+                              " degrees away from +y (spread, angle range and curl together); at most 75 allowed"));
+  }
+  if (curlMax * M_PI / 180 * rMax > 0.5 * lMin)
+    out.push_back(p.issue("finger_curl", "tag <finger_curl>: a curl of " + formatDouble(curlMax) +
+                                             " degrees bends a finger of length " + formatDouble(lMin) +
+                                             " tighter than twice its radius " + formatDouble(rMax)));
+  const double baseGap = pitch - 2 * rMax;
+  if (K > 1 && !(baseGap >= gap)) {
+    const std::string key = blame(p, {"finger_pitch", "finger_radius", "finger_min_gap"});
+    out.push_back(p.issue(key, "tag <" + key + ">: fingers of radius up to " + formatDouble(rMax) +
+                                              " at pitch " + formatDouble(pitch) + " leave a gap of " +
+                                              formatDouble(baseGap) + " at their bases, below <finger_min_gap> " +
+                                              formatDouble(gap) + " (the fingers would overlap or nearly touch)"));
+  }
+  // the outermost finger's side crosses the palm top at base + r (1 + sin a) / cos a (a its tilt)
+  const double a = std::min(angleMax, 75.0) * M_PI / 180;
+  const double reach = 0.5 * (K - 1) * pitch + rMax * (1 + std::sin(a)) / std::cos(a);
+  if (!(reach < W - rho)) {
+    const std::string key =
+        blame(p, {"finger_pitch", "finger_count", "palm_size", "finger_radius", "finger_spread", "finger_angle_range",
+                  "palm_corner_radius"});
+    out.push_back(p.issue(key, "tag <" + key + ">: " + std::to_string(K) + " fingers at pitch " +
+                                              formatDouble(pitch) + " reach " + formatDouble(reach) +
+                                              " from the palm's centre line but its straight top edge ends at " +
+                                              formatDouble(W - rho) + "; widen <palm_size> or reduce the fingers"));
+  }
+  const double blend = p.getDouble("finger_blend_radius");
+  if (!(2.5 * blend <= gap)) {
+    const std::string key = blame(p, {"finger_blend_radius", "finger_min_gap"});
+    out.push_back(p.issue(key, "tag <" + key + ">: <finger_blend_radius> " + formatDouble(blend) +
+                                                     " exceeds <finger_min_gap> / 2.5 = " + formatDouble(gap / 2.5) +
+                                                     " (neighbouring blends would meet and crease the outline)"));
+  }
 }
 
 void checkFamily(const Parameters& p, Family f, Issues& out) {
@@ -241,6 +372,10 @@ void checkFamily(const Parameters& p, Family f, Issues& out) {
       if (p.getDoubleList("bean_axes").size() != 3)
         out.push_back(p.issue("bean_axes", "tag <bean_axes> needs 3 values (A B C)"));
       break;
+    case Family::Fingers2D:
+    case Family::Fingers3D:
+      checkFingers(p, f, out);
+      break;
   }
 }
 
@@ -316,6 +451,17 @@ GenerateOptions generateOptions(const Parameters& p) {
   o.slotWidthSd = p.getDouble("slot_width_sd");
   o.slotWidthMin = p.getDouble("slot_width_min");
   o.ridgeGap = p.getDouble("ridge_min_gap");
+  o.fingerCount = p.getInt("finger_count");
+  o.palmSize = p.getDoubleList("palm_size");
+  o.palmCornerRadius = p.getDouble("palm_corner_radius");
+  o.fingerPitch = p.getDouble("finger_pitch");
+  o.fingerMinGap = p.getDouble("finger_min_gap");
+  o.fingerBlend = p.getDouble("finger_blend_radius");
+  o.fingerLength = p.getDoubleList("finger_length");
+  o.fingerRadius = p.getDoubleList("finger_radius");
+  o.fingerCurl = p.getDoubleList("finger_curl");
+  o.fingerSpread = p.getDoubleList("finger_spread");
+  o.fingerAngleRange = p.getDoubleList("finger_angle_range");
   return o;
 }
 

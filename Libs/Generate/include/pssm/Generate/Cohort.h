@@ -15,15 +15,16 @@
 
 namespace pssm::generate {
 
-enum class Family { Sphere, Ellipsoid, Torus, LongitudinalTorus, BoxBump2D, BoxBump3D, CoffeeBean };
+enum class Family { Sphere, Ellipsoid, Torus, LongitudinalTorus, BoxBump2D, BoxBump3D, CoffeeBean, Fingers2D, Fingers3D };
 
-/// "sphere", "ellipsoid", "torus", "longitudinal_torus", "box_bump_2d", "box_bump_3d", "coffee_bean".
+/// "sphere", "ellipsoid", "torus", "longitudinal_torus", "box_bump_2d", "box_bump_3d", "coffee_bean",
+/// "fingers_2d", "fingers_3d".
 const char* familyName(Family f);
 /// Inverse of familyName; false for an unknown name.
 bool familyFromName(const std::string& name, Family& out);
 /// All family names separated by ", " (for messages and docs).
 std::string familyNames();
-inline int familyDimension(Family f) { return f == Family::BoxBump2D ? 2 : 3; }
+inline int familyDimension(Family f) { return f == Family::BoxBump2D || f == Family::Fingers2D ? 2 : 3; }
 
 /// Everything that determines a cohort. Defaults live in the "generate" parameter table only;
 /// optionsFromParameters() fills this struct (see GenerateParameters.h).
@@ -66,6 +67,14 @@ struct GenerateOptions {
   std::vector<double> beanAxes;  ///< semi-axes A B C of the body
   int slots = 1;
   double slotLength = 0, slotDepth = 0, slotWidthMean = 0, slotWidthSd = 0, slotWidthMin = 0, ridgeGap = 0;
+
+  // fingers (a palm with fingers, 2D and 3D); ranges are (min, max) per group, angles in degrees
+  int fingerCount = 4;
+  std::vector<double> palmSize;  ///< full extents x y [z]
+  double palmCornerRadius = 0;   ///< 2D corner radius (3D: the half thickness)
+  double fingerPitch = 0, fingerMinGap = 0, fingerBlend = 0;
+  std::vector<double> fingerLength, fingerRadius, fingerCurl;  ///< 2 per group
+  std::vector<double> fingerSpread, fingerAngleRange;          ///< 1 per group
 };
 
 /// Image grid shared by every shape of a cohort (identity direction). Only the first

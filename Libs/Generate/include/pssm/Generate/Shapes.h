@@ -87,6 +87,58 @@ private:
   std::vector<Ellipsoid> slots_;
 };
 
+/// Axis of one finger of a FingeredPalm, in the x-y plane: it starts at `base`, leaves in the
+/// direction at angle `angle` (radians from +y, counterclockwise positive: (-sin, cos)) and turns
+/// uniformly by `curl` radians over its arc length `length` (a segment for curl = 0, else a
+/// circular arc of curvature curl / length). The finger is the set within `radius` of the axis.
+struct FingerAxis {
+  Vector2 base = Vector2::Zero();
+  double angle = 0, curl = 0, length = 1, radius = 1;
+
+  double curvature() const { return curl / length; }
+  /// Direction angle at arc length t.
+  double angleAt(double t) const { return angle + curvature() * t; }
+  /// Unit tangent (-sin, cos) and right normal (cos, sin) of the direction at arc length t.
+  Vector2 tangent(double t) const;
+  Vector2 rightNormal(double t) const;
+  /// Axis point at arc length t in [0, length].
+  Vector2 point(double t) const;
+  /// Distance from (xy, z) to the axis curve (z: offset from the axis plane; 0 in 2D).
+  double distance(const Vector2& xy, double z) const;
+};
+
+/// A palm with fingers (an articulated, hand-like shape). Palm: the points within `rounding` of
+/// the box of half extents `palmHalf - rounding` around `center` (2D: a rounded rectangle; 3D
+/// with rounding = the half thickness: a slab with a fully rounded rim). Fingers: one FingerAxis
+/// each (world coordinates, axis plane z = center z). value = min_i smin_k(palm, finger_i), with
+/// the polynomial smooth minimum smin_k(a, b) = min(a, b) - h^2 k / 4, h = max(k - |a - b|, 0) / k
+/// (k = `blend`; k = 0 is the plain union). Fingers are blended with the palm only, not with
+/// each other. Palm and fingers are exact signed distances; the blend keeps |grad| <= 1.
+template <unsigned D>
+class FingeredPalm : public ImplicitShape<D> {
+public:
+  FingeredPalm(const Point<D>& center, const Point<D>& palmHalf, double rounding, std::vector<FingerAxis> fingers,
+               double blend);
+  double value(const Point<D>& p) const override;
+  Point<D> lower() const override { return lower_; }
+  Point<D> upper() const override { return upper_; }
+  double palmValue(const Point<D>& p) const;
+  double fingerValue(std::size_t i, const Point<D>& p) const;
+  const Point<D>& center() const { return center_; }
+  const Point<D>& palmHalf() const { return half_; }
+  double rounding() const { return rounding_; }
+  double blend() const { return blend_; }
+  const std::vector<FingerAxis>& fingers() const { return fingers_; }
+
+private:
+  Point<D> center_, half_, lower_, upper_;
+  double rounding_, blend_;
+  std::vector<FingerAxis> fingers_;
+};
+
+/// Polynomial smooth minimum of radius k (k <= 0: plain min).
+double smoothMin(double a, double b, double k);
+
 /// n directions on the unit sphere by the Fibonacci (golden-angle) lattice; row k is the same
 /// unit vector for every call with the same n (the fixed parameter values of ground truth).
 PointMatrix fibonacciSphere(int n, bool upperHemisphereOnly = false);

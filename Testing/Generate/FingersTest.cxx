@@ -216,7 +216,8 @@ TEST(Fingers, GroundTruthLiesOnTheZeroLevelSet) {
 
 TEST(Fingers, AreaAndVolumeMatchAnIndependentEstimate) {
   // 2D: fine-grid sum (0.1 mm) of the plain union from the CSV values vs the voxel area at 0.5 mm;
-  // the blend adds at most ~0.2 k^2 per finger corner (< 2 mm^2 in all). Bound 1%.
+  // the blend adds at most ~0.2 k^2 per finger corner (< 2 mm^2 in all). Bound 0.5% (measured
+  // 0.04% at most, seed 1).
   const Cohort flat = drawCohort(optionsFor("fingers_2d", {{"count", "3"}, {"spacing", "0.5"}, {"finger_curl", "-15 15"}}));
   for (size_t k = 0; k < flat.shapes.size(); ++k) {
     const Model m(flat, flat.shapes[k], true);
@@ -225,11 +226,11 @@ TEST(Fingers, AreaAndVolumeMatchAnIndependentEstimate) {
     for (double y = -36 + 0.5 * h; y < 115; y += h)
       for (double x = -60 + 0.5 * h; x < 60; x += h) area += m.inside({x, y, 0}, true) ? h * h : 0;
     const double voxels = voxelMeasure(flat, k);
-    EXPECT_NEAR(voxels, area, 0.01 * area) << flat.shapes[k].name;
+    EXPECT_NEAR(voxels, area, 0.005 * area) << flat.shapes[k].name;
     EXPECT_GT(area, 6000.0);
   }
   // 3D: Monte Carlo with 200000 points in [-60, 60] x [-36, 115] x [-11, 11] (standard error about
-  // 0.3%) vs the voxel volume at 1 mm. Bound 2%.
+  // 0.3%) vs the voxel volume at 1 mm. Bound 1.5% (measured 0.49% at most).
   const Cohort box = drawCohort(optionsFor("fingers_3d", {{"count", "2"}, {"finger_curl", "-15 15"}}));
   for (size_t k = 0; k < box.shapes.size(); ++k) {
     const Model m(box, box.shapes[k], false);
@@ -243,7 +244,7 @@ TEST(Fingers, AreaAndVolumeMatchAnIndependentEstimate) {
       in += m.inside(p, false) ? 1 : 0;
     }
     const double volume = 120.0 * 151.0 * 22.0 * in / N;
-    EXPECT_NEAR(voxelMeasure(box, k), volume, 0.02 * volume) << box.shapes[k].name;
+    EXPECT_NEAR(voxelMeasure(box, k), volume, 0.015 * volume) << box.shapes[k].name;
   }
 }
 

@@ -324,6 +324,17 @@ TEST(Fingers, ParameterChecksNameTheProblem) {
   EXPECT_TRUE(has(issuesOf("fingers_2d", {{"finger_blend_radius", "2"}}), "exceeds <finger_min_gap> / 2.5 = 1"));
   EXPECT_TRUE(has(issuesOf("fingers_2d", {{"finger_angle_range", "70"}}), "at most 75 allowed"));
   EXPECT_TRUE(has(issuesOf("fingers_2d", {{"finger_length", "45"}}), "tag <finger_length> has 1 values; expected 2"));
+  EXPECT_TRUE(has(issuesOf("fingers_3d", {{"palm_size", "90 20 30"}}), "the palm's thickness 30 must be below its height 20"));
+}
+
+TEST(Fingers, OneFingerHasNoGapColumn) {
+  const Cohort c = drawCohort(optionsFor("fingers_2d", {{"count", "3"}, {"finger_count", "1"}}));
+  EXPECT_EQ(c.valueColumns, (std::vector<std::string>{"finger_length_1", "finger_radius_1", "finger_angle_1", "finger_curl_1"}));
+  for (const auto& r : c.shapes) {
+    EXPECT_EQ(r.values.size(), 4u);
+    EXPECT_EQ(r.points.rows(), 256);
+    EXPECT_LT(std::fabs(column(c, r, "finger_angle_1")), 5.0);  // nominal 0, range 5
+  }
 }
 
 TEST(Fingers, ImpossibleLayoutsNameTheShape) {

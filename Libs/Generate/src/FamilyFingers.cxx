@@ -387,7 +387,7 @@ void drawFingers(const GenerateOptions& o, Random& rng, Cohort& c) {
   for (int i = 0; i < K; ++i)
     for (const char* col : {"finger_length_", "finger_radius_", "finger_angle_", "finger_curl_"})
       c.valueColumns.push_back(col + std::to_string(i + 1));
-  c.valueColumns.push_back("min_gap");
+  if (K > 1) c.valueColumns.push_back("min_gap");
 
   auto build = [&](const std::vector<FingerAxis>& fingers, ShapeRecord& r) {
     if (flat) {
@@ -435,7 +435,7 @@ void drawFingers(const GenerateOptions& o, Random& rng, Cohort& c) {
                             "); increase <finger_pitch> or <finger_spread>, or reduce <finger_angle_range>, "
                             "<finger_curl>, <finger_radius> or <finger_min_gap>");
     smallestGap = std::min(smallestGap, gap);
-    values.push_back(gap);
+    if (K > 1) values.push_back(gap);
     r.values = values;
     build(fingers, r);
     c.shapes.push_back(std::move(r));
@@ -486,7 +486,6 @@ void drawFingers(const GenerateOptions& o, Random& rng, Cohort& c) {
                               " does not reach the outline within " + num(maxMove) +
                               " of its guide; reduce <ground_truth_points> or <finger_blend_radius>");
       if (!ok) keep[i] = 0;
-      else largestMove = std::max(largestMove, (projected[k][i] - gd.point).norm());
     }
   // 3D: a guide inside another part (or too deep in a blend) on any shape is dropped from all
   size_t kept = 0;
@@ -499,10 +498,13 @@ void drawFingers(const GenerateOptions& o, Random& rng, Cohort& c) {
     P.resize(static_cast<Eigen::Index>(kept), dim);
     Eigen::Index row = 0;
     for (size_t i = 0; i < m; ++i)
-      if (keep[i]) P.row(row++) = projected[k][i].head(dim).transpose();
+      if (keep[i]) {
+        P.row(row++) = projected[k][i].head(dim).transpose();
+        largestMove = std::max(largestMove, (projected[k][i] - guides[k][i].point).norm());
+      }
   }
   c.summary.push_back({"finger_redraws", std::to_string(redrawn)});
-  c.summary.push_back({"smallest_gap", num(smallestGap)});
+  if (K > 1) c.summary.push_back({"smallest_gap", num(smallestGap)});
   c.summary.push_back({"ground_truth_candidates", std::to_string(m)});
   c.summary.push_back({"ground_truth_points", std::to_string(kept)});
   c.summary.push_back({"largest_projection", num(largestMove)});

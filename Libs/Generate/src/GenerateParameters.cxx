@@ -247,6 +247,9 @@ void checkFingers(const Parameters& p, Family f, Issues& out) {
     out.push_back(p.issue("palm_corner_radius", "tag <palm_corner_radius> " + formatDouble(rho) +
                                                     " must be below half the smaller palm extent " +
                                                     formatDouble(std::min(W, H))));
+  if (d == 3 && !(palm[2] < palm[1]))
+    out.push_back(p.issue("palm_size", "tag <palm_size>: the palm's thickness " + formatDouble(palm[2]) +
+                                           " must be below its height " + formatDouble(palm[1])));
   if (d == 3 && !(rMax < rho))
     out.push_back(p.issue("finger_radius", "tag <finger_radius>: a finger radius up to " + formatDouble(rMax) +
                                                " must be below the palm's half thickness " + formatDouble(rho)));

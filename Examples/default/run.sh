@@ -71,6 +71,24 @@ groups=$(awk -F, 'NR==1{for(i=1;i<=NF;i++) if($i=="group") g=i; next} {printf "%
   (cd "$OUT" && ls groomed/*_DT.vtk 2>/dev/null || true)
   echo '</mesh_files>'
   echo '<output_dir>analysis</output_dir>'
+  # Ground truth (pssm-generate's <name>.particles, in the segmentation's frame) against the local
+  # particles (groomed frame); each groom transform maps groomed -> segmentation
+  # (docs/algorithms/correspondence-error.md). Only when every shape has its ground-truth file.
+  (cd "$OUT" && {
+    ok=1
+    for f in groomed/*_DT.nrrd; do b=$(basename "$f" _DT.nrrd); [ -f "cohort/$b.particles" ] && [ -f "groomed/${b}_DT.transform.txt" ] || ok=0; done
+    if [ "$ok" = 1 ]; then
+      echo '<ground_truth_files>'
+      for f in groomed/*_DT.nrrd; do echo "cohort/$(basename "$f" _DT.nrrd).particles"; done
+      echo '</ground_truth_files>'
+      echo '<ground_truth_point_files>'
+      for f in groomed/*_DT.nrrd; do echo "particles/$(basename "$f" .nrrd)_local.particles"; done
+      echo '</ground_truth_point_files>'
+      echo '<ground_truth_transforms>'
+      for f in groomed/*_DT.nrrd; do echo "groomed/$(basename "$f" .nrrd).transform.txt"; done
+      echo '</ground_truth_transforms>'
+    fi
+  })
 } > "$OUT/analyze.xml"
 # meshes are in groomed space, particles in world space: use them only when they exist at all
 if ! grep -q '\.vtk' "$OUT/analyze.xml"; then sed -i '/<mesh_files>/,/<\/mesh_files>/d' "$OUT/analyze.xml"; fi

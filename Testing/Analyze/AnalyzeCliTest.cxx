@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -224,4 +225,176 @@ TEST_F(AnalyzeCli, ByteIdenticalWhateverTheThreadCountAndMultiDomain) {
   // 4 shapes -> 3 rows.
   const std::string csv = slurp(dir_ / "t1" / "evaluation_standard.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+}
+
+namespace {
+
+// A pssm-generate -> pssm-groom -> optimize-like cohort on disk: per shape s an ellipsoid's
+// Fibonacci ground truth gt/ell_0s.particles in the "segmentation" frame, centred at c_s; the
+// groom transform groomed/ell_0s_DT.transform.txt (groomed -> segmentation: + c_s); and local
+// particles p/ell_0s_DT_local.particles in the groomed frame = every 4th ground-truth point - c_s,
+// on shape `shifted` taken `shift` rows further on.
+void writeGroundTruthCohort(const fs::path& dir, int shapes, int shifted = -1, int shift = 0) {
+  for (const char* sub : {"gt", "groomed", "p"}) fs::create_directories(dir / sub);
+  const double kPi = 3.14159265358979323846;
+  const int n = 256;
+  for (int s = 0; s < shapes; ++s) {
+    const double a = 12 + s, b = 10 - 0.5 * s, c = 7 + 0.3 * s;
+    const double cx = 30 + 4.0 * s, cy = -20 + 2.5 * s, cz = 11 - 1.5 * s;
+    std::vector<std::array<double, 3>> g(n);
+    for (int k = 0; k < n; ++k) {
+      const double z = 1 - (2.0 * k + 1) / n, phi = k * kPi * (3 - std::sqrt(5.0)), r = std::sqrt(1 - z * z);
+      g[std::size_t(k)] = {a * r * std::cos(phi) + cx, b * r * std::sin(phi) + cy, c * z + cz};
+    }
+    const std::string name = "ell_0" + std::to_string(s);
+    std::ofstream gt(dir / "gt" / (name + ".particles"));
+    gt.precision(17);
+    for (const auto& x : g) gt << x[0] << ' ' << x[1] << ' ' << x[2] << '\n';
+    std::ofstream t(dir / "groomed" / (name + "_DT.transform.txt"));
+    t.precision(17);
+    t << "1 0 0 " << cx << "\n0 1 0 " << cy << "\n0 0 1 " << cz << "\n0 0 0 1\n";
+    std::ofstream p(dir / "p" / (name + "_DT_local.particles"));
+    p.precision(17);
+    for (int i = 0; i < n / 4; ++i) {
+      const auto& x = g[std::size_t((4 * i + (s == shifted ? shift : 0)) % n)];
+      p << x[0] - cx << ' ' << x[1] - cy << ' ' << x[2] - cz << '\n';
+    }
+  }
+}
+
+double jsonNumber(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(json.substr(at + key.size() + 3));
+}
+
+}  // namespace
+
+TEST_F(AnalyzeCli, CorrespondenceErrorOnlyFromDirectoriesUndoesTheGroomTransform) {
+  writeGroundTruthCohort(dir_, 5);
+  const std::string common = "--correspondence-error --particles " + (dir_ / "p").string() + " --ground-truth " +
+                             (dir_ / "gt").string();
+  ToolRun r = run(common + " --ground-truth-transforms " + (dir_ / "groomed").string() + " -o " + (dir_ / "ok").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string out = slurp(dir_ / "stdout.txt");
+  EXPECT_NE(out.find("correspondence error (mean spacings): median "), std::string::npos) << out;
+  EXPECT_NE(out.find("(5 shapes x 64 particles, 256 ground-truth points)"), std::string::npos) << out;
+  const std::string json = slurp(dir_ / "ok" / "correspondence_error.json");
+  EXPECT_LT(jsonNumber(json, "max"), 1e-9) << json;
+  EXPECT_EQ(jsonNumber(json, "uncovered_fraction_max"), 0.0) << json;
+  std::ifstream csv(dir_ / "ok" / "correspondence_error.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "particle,error,spread,max_deviation,worst_shape,reference_x,reference_y,reference_z");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    const auto f = csvRow(line);
+    ASSERT_EQ(f.size(), 8u) << line;
+    EXPECT_EQ(f[0], std::to_string(rows++));
+    EXPECT_LT(std::stod(f[1]), 1e-9) << line;
+  }
+  EXPECT_EQ(rows, 64);
+  const std::string coverage = slurp(dir_ / "ok" / "correspondence_coverage.csv");
+  EXPECT_EQ(coverage.rfind("subject,shape_error,mean_spacing,uncovered_fraction,largest_gap,particle_file,"
+                           "ground_truth_file\nell_00_DT_local,", 0), 0u) << coverage;
+  EXPECT_NE(coverage.find((dir_ / "gt" / "ell_04.particles").string()), std::string::npos) << coverage;
+  // Without the transforms the frames differ by the centring translation: a large error.
+  r = run(common + " -o " + (dir_ / "noxf").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(jsonNumber(slurp(dir_ / "noxf" / "correspondence_error.json"), "median"), 0.5);
+}
+
+TEST_F(AnalyzeCli, CorrespondenceErrorInTheAnalysisJsonAndTheReport) {
+  const int shapes = 4, shifted = 2, shift = 1;
+  writeGroundTruthCohort(dir_, shapes, shifted, shift);
+  std::string gt = "<ground_truth_files>\n", local = "<ground_truth_point_files>\n", xf = "<ground_truth_transforms>\n";
+  std::vector<std::string> points;
+  for (int s = 0; s < shapes; ++s) {
+    const std::string name = "ell_0" + std::to_string(s);
+    points.push_back((dir_ / "p" / (name + "_DT_local.particles")).string());
+    gt += "gt/" + name + ".particles\n";
+    local += "p/" + name + "_DT_local.particles\n";
+    xf += "groomed/" + name + "_DT.transform.txt\n";
+  }
+  const fs::path xml = writeXml(points, gt + "</ground_truth_files>\n" + local + "</ground_truth_point_files>\n" + xf +
+                                            "</ground_truth_transforms>\n<specificity_samples>50</specificity_samples>\n"
+                                            "<parallel_analysis_permutations>10</parallel_analysis_permutations>\n");
+  const ToolRun r = run(xml.string() + " --output-dir " + (dir_ / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string json = slurp(dir_ / "out" / "analysis.json");
+  ASSERT_NE(json.find("\"correspondence_error\":{\"shapes\":4,\"particles\":64,\"ground_truth_points\":256"),
+            std::string::npos) << json;
+  // One shape of 4 one ground-truth row off: every particle has the spread |d| sqrt(3)/4, and
+  // consecutive Fibonacci rows are far apart on the surface (the golden angle), so |d| is several
+  // particle spacings.
+  const double median = jsonNumber(json.substr(json.find("\"correspondence_error\"")), "median");
+  EXPECT_GT(median, 1.0);
+  const std::string csv = slurp(dir_ / "out" / "correspondence_error.csv");
+  EXPECT_NE(csv.find(",ell_02_DT_local,"), std::string::npos);  // the shifted shape is the worst
+  EXPECT_EQ(csv.find(",ell_00_DT_local,"), std::string::npos);
+  const std::string html = slurp(dir_ / "out" / "report.html");
+  EXPECT_NE(html.find("<h2 id=\"correspondence\">Correspondence error</h2>"), std::string::npos);
+  EXPECT_NE(html.find("report_files/correspondence_error_histogram.svg"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "report_files" / "correspondence_error_map_12.svg"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "report_files" / "correspondence_error_map_13.svg"));
+}
+
+TEST_F(AnalyzeCli, BadGroundTruthExitsTwoWithTheExactMessage) {
+  writeGroundTruthCohort(dir_, 4);
+  std::vector<std::string> points, gts;
+  for (int s = 0; s < 4; ++s) {
+    points.push_back((dir_ / "p" / ("ell_0" + std::to_string(s) + "_DT_local.particles")).string());
+    gts.push_back((dir_ / "gt" / ("ell_0" + std::to_string(s) + ".particles")).string());
+  }
+  auto list = [](const std::string& tag, const std::vector<std::string>& v) {
+    std::string o = "<" + tag + ">\n";
+    for (const auto& f : v) o += f + "\n";
+    return o + "</" + tag + ">\n";
+  };
+  auto expectError = [&](const fs::path& xml, const std::string& message) {
+    const ToolRun r = run(xml.string() + " --output-dir " + (dir_ / "bad").string());
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("pssm-analyze: error: " + message + "\n"), std::string::npos)
+        << "expected '" << message << "' in: " << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "bad" / "evaluation_reference.csv"));
+    EXPECT_FALSE(fs::exists(dir_ / "bad" / "correspondence_error.csv"));
+  };
+  const std::string xmlPath = (dir_ / "analysis.xml").string();
+  // Count mismatch: reported at the tag's line (point_files takes lines 1-6).
+  expectError(writeXml(points, list("ground_truth_files", {gts[0], gts[1], gts[2]})),
+              xmlPath + ":7: <ground_truth_files> lists 3 files for 4 shapes in point_files (one per shape, same order)");
+  expectError(writeXml(points, list("ground_truth_files", gts) + list("ground_truth_transforms", {gts[0]})),
+              xmlPath + ":13: <ground_truth_transforms> lists 1 files for 4 shapes in point_files (one per shape, "
+                        "same order)");
+  // Missing file.
+  auto missing = gts;
+  missing[1] = (dir_ / "gt" / "nope.particles").string();
+  expectError(writeXml(points, list("ground_truth_files", missing)),
+              xmlPath + ":7: tag <ground_truth_files>: input file '" + missing[1] + "' does not exist");
+  // Dimension mismatch: a 2D ground-truth file for a 3D cohort.
+  {
+    std::ofstream o(dir_ / "gt2d.particles");
+    o << "1 2\n3 4\n5 6\n";
+  }
+  auto flat = gts;
+  flat[3] = (dir_ / "gt2d.particles").string();
+  expectError(writeXml(points, list("ground_truth_files", flat)), flat[3] + ":1: expected 3 coordinates, got 2");
+  // Unequal point counts.
+  {
+    std::ofstream o(dir_ / "short.particles");
+    o << "1 2 3\n4 5 6\n7 8 9\n";
+  }
+  auto shortList = gts;
+  shortList[2] = (dir_ / "short.particles").string();
+  expectError(writeXml(points, list("ground_truth_files", shortList)),
+              shortList[2] + ": has 3 ground-truth points but '" + gts[0] +
+                  "' has 256 (row k of every ground-truth file must be the same parameter value)");
+  // Standalone mode: no matching file in the directory.
+  fs::remove(dir_ / "gt" / "ell_02.particles");
+  const ToolRun r = run("--correspondence-error --particles " + (dir_ / "p").string() + " --ground-truth " +
+                        (dir_ / "gt").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("pssm-analyze: error: --ground-truth: no file in " + (dir_ / "gt").string() +
+                       " matches particle file " + (dir_ / "p" / "ell_02_DT_local.particles").string()),
+            std::string::npos) << r.err;
 }

@@ -2,7 +2,7 @@ if(NOT TARGET pssmAnalyze)
   return()
 endif()
 pssm_add_gtest(NAME AnalyzeTests
-  SOURCES EvaluationTest.cxx GroupStatisticsTest.cxx AnalyzeParametersTest.cxx
+  SOURCES EvaluationTest.cxx GroupStatisticsTest.cxx AnalyzeParametersTest.cxx CorrespondenceErrorTest.cxx
   LIBS ParticleSSM::Analyze
   LABEL unit)
 pssm_add_gtest(NAME AnalyzeCliTests

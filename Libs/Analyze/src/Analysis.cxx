@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 
+#include "pssm/Analyze/CorrespondenceError.h"
 #include "pssm/Analyze/Reconstruction.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Logger.h"
@@ -73,6 +74,18 @@ AnalysisResults runAnalysis(const AnalysisSettings& s) {
         for (int c = 0; c < r.dims; ++c) r.shapes(row++, Eigen::Index(i)) = p(j, c);
     }
     r.subjectNames.push_back(stemOf(s.pointFiles[i * dps]));
+  }
+
+  if (!s.groundTruthFiles.empty()) {
+    // Before the long computations, so bad ground-truth input fails at once.
+    if (dps != 1)
+      throw InvalidArgument(where + ": ground_truth_files needs domains_per_shape = 1 (one ground-truth file per shape)");
+    const std::vector<std::string>& compared = s.groundTruthPointFiles.empty() ? s.pointFiles : s.groundTruthPointFiles;
+    log::info("correspondence error against " + std::to_string(s.groundTruthFiles.size()) + " ground-truth files");
+    r.correspondenceError = correspondenceErrorFromFiles(compared, s.groundTruthFiles, s.groundTruthTransforms, r.dims);
+    r.correspondenceError.subjectNames.clear();
+    for (std::size_t i = 0; i < N; ++i) r.correspondenceError.subjectNames.push_back(stemOf(s.pointFiles[i]));
+    log::info(correspondenceErrorSummary(r.correspondenceError));
   }
 
   if (!s.groupLabels.empty()) {

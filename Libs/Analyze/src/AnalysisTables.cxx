@@ -9,6 +9,7 @@
 #include <string>
 
 #include "pssm/Analyze/Analysis.h"
+#include "pssm/Analyze/CorrespondenceError.h"
 #include "pssm/Common/AtomicFile.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/IO/ParticleFile.h"
@@ -219,6 +220,35 @@ std::string curvesJson(const EvaluationCurves& c) {
          ",\"specificity_se\":" + jsonArray(c.specificitySe) + "}";
 }
 
+std::string correspondenceErrorTable(const CorrespondenceErrorResult& c) {
+  static const char* axes = "xyz";
+  std::ostringstream o;
+  o << "particle,error,spread,max_deviation,worst_shape";
+  for (int d = 0; d < c.dims; ++d) o << ",reference_" << axes[d];
+  o << '\n';
+  for (Eigen::Index i = 0; i < c.error.size(); ++i) {
+    o << i << ',' << num(c.error(i)) << ',' << num(c.spread(i)) << ',' << num(c.maxDeviation(i)) << ','
+      << csvField(c.subjectNames[std::size_t(c.worstShape[std::size_t(i)])]);
+    for (int d = 0; d < c.dims; ++d) o << ',' << num(c.meanPositions(i, d));
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string correspondenceCoverageTable(const CorrespondenceErrorResult& c) {
+  std::ostringstream o;
+  o << "subject,shape_error,mean_spacing,uncovered_fraction,largest_gap,particle_file,ground_truth_file\n";
+  for (int s = 0; s < c.shapes; ++s) {
+    const auto file = [&](const std::vector<std::string>& v) {
+      return std::size_t(s) < v.size() ? csvField(v[std::size_t(s)]) : std::string();
+    };
+    o << csvField(c.subjectNames[std::size_t(s)]) << ',' << num(c.shapeError(s)) << ',' << num(c.shapeSpacing(s))
+      << ',' << num(c.uncoveredFraction(s)) << ',' << num(c.largestGap(s)) << ',' << file(c.particleFiles) << ','
+      << file(c.groundTruthFiles) << '\n';
+  }
+  return o.str();
+}
+
 std::string summaryJson(const AnalysisResults& r) {
   std::ostringstream o;
   std::string perDomain = "[";
@@ -254,11 +284,43 @@ std::string summaryJson(const AnalysisResults& r) {
       << ",\"f_statistic\":" << num(c.fStatistic) << ",\"permutation_p_value\":" << num(c.permutationPValue)
       << ",\"permutations\":" << c.permutations << "}";
   }
-  o << "]\n}\n";
+  o << "],\n\"correspondence_error\":" << correspondenceErrorJson(r.correspondenceError) << "\n}\n";
   return o.str();
 }
 
 }  // namespace
+
+std::string correspondenceErrorJson(const CorrespondenceErrorResult& c) {
+  if (!c.available) return "null";
+  std::ostringstream o;
+  o << "{\"shapes\":" << c.shapes << ",\"particles\":" << c.particles << ",\"ground_truth_points\":"
+    << c.groundTruthPoints << ",\"mean_spacing\":" << num(c.meanSpacing) << ",\"median\":" << num(c.median)
+    << ",\"p90\":" << num(c.p90) << ",\"max\":" << num(c.max) << ",\"mean\":" << num(c.mean)
+    << ",\"coverage_spacings\":" << num(c.coverageSpacings)
+    << ",\"uncovered_fraction_mean\":" << num(c.uncoveredFraction.mean())
+    << ",\"uncovered_fraction_max\":" << num(c.uncoveredFraction.maxCoeff())
+    << ",\"largest_gap_max\":" << num(c.largestGap.maxCoeff()) << ",\"subjects\":" << jsonStrings(c.subjectNames)
+    << ",\"shape_error\":" << jsonArray(c.shapeError) << ",\"uncovered_fraction\":" << jsonArray(c.uncoveredFraction)
+    << ",\"largest_gap\":" << jsonArray(c.largestGap) << ",\"particle_files\":" << jsonStrings(c.particleFiles)
+    << ",\"ground_truth_files\":" << jsonStrings(c.groundTruthFiles)
+    << ",\"transform_files\":" << jsonStrings(c.transformFiles) << "}";
+  return o.str();
+}
+
+std::vector<std::string> writeCorrespondenceErrorTables(const CorrespondenceErrorResult& c, const std::string& dir) {
+  if (!c.available) return {};
+  fs::create_directories(dir.empty() ? fs::current_path() : fs::path(dir));
+  const std::vector<std::pair<std::string, std::string>> tables = {
+      {"correspondence_error.csv", correspondenceErrorTable(c)},
+      {"correspondence_coverage.csv", correspondenceCoverageTable(c)}};
+  std::vector<std::string> names;
+  for (const auto& [name, text] : tables) {
+    writeFileAtomically(((dir.empty() ? fs::current_path() : fs::path(dir)) / name).string(),
+                        [&](std::ostream& o) { o << text; });
+    names.push_back(name);
+  }
+  return names;
+}
 
 std::vector<std::string> writeAnalysisTables(const AnalysisResults& r, const AnalysisSettings& s) {
   Writer w(r);
@@ -300,6 +362,8 @@ std::vector<std::string> writeAnalysisTables(const AnalysisResults& r, const Ana
       g.shape("regression_" + safeName(c.covariate) + "_intercept", c.intercept);
     }
   }
+  const auto ce = writeCorrespondenceErrorTables(r.correspondenceError, r.outputDir);
+  files.insert(files.end(), ce.begin(), ce.end());
   g.text("analysis.json", summaryJson(r));
   files.insert(files.end(), g.files().begin(), g.files().end());
   return files;

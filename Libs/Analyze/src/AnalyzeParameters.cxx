@@ -49,6 +49,20 @@ ParameterTable makeTable() {
   t.addNoDefault("template_mesh", PT::Path,
                  "Optional template surface in the space of the mean shape, warped to the mean, modes and group means.")
       .input();
+  t.addNoDefault("ground_truth_files", PT::PathList,
+                 "Ground-truth point files, one per shape in point_files order (pssm-generate's <name>.particles: row "
+                 "k of every file is the same parameter value). Given: the correspondence error is computed "
+                 "(correspondence_error.csv, analysis.json, the report); needs domains_per_shape 1.")
+      .input();
+  t.addNoDefault("ground_truth_point_files", PT::PathList,
+                 "Particle files compared with the ground truth, one per shape in point_files order: the optimizer's "
+                 "<stem>_local.particles (the groomed frame). Not given: point_files, which is right only when "
+                 "they are in the ground truth's frame.")
+      .input();
+  t.addNoDefault("ground_truth_transforms", PT::PathList,
+                 "Optional 4x4 text transforms, one per shape, from the compared particles' frame to the ground "
+                 "truth's: pssm-groom's <name>_DT.transform.txt (groomed -> original). Not given: the same frame.")
+      .input();
   t.add("output_dir", PT::Path, "", "Output directory; --output-dir overrides it; empty = the current directory.");
   t.add("evaluation", PT::String, "standard",
         "Evaluation definition shown first in the report: standard (Davies/Styner) or reference (the reference "
@@ -92,6 +106,26 @@ ParameterTable makeTable() {
       if (!m.empty() && m.size() != files.size())
         issues.push_back(p.issue("mesh_files", std::to_string(m.size()) + " mesh files for " +
                                                    std::to_string(files.size()) + " point files (one per file)"));
+    }
+    if (p.given("ground_truth_files")) {
+      const auto g = p.getPathList("ground_truth_files");
+      if (dps != 1)
+        issues.push_back(p.issue("ground_truth_files",
+                                 "<ground_truth_files> needs domains_per_shape 1 (one ground-truth file per shape)"));
+      else if (g.size() != shapes)
+        issues.push_back(p.issue("ground_truth_files", "<ground_truth_files> lists " + std::to_string(g.size()) +
+                                                           " files for " + std::to_string(shapes) +
+                                                           " shapes in point_files (one per shape, same order)"));
+    }
+    for (const char* key : {"ground_truth_point_files", "ground_truth_transforms"}) {
+      if (!p.given(key)) continue;
+      const auto v = p.getPathList(key);
+      const std::string tag = std::string("<") + key + ">";
+      if (!p.given("ground_truth_files"))
+        issues.push_back(p.issue(key, tag + " is given but <ground_truth_files> is not"));
+      else if (v.size() != shapes)
+        issues.push_back(p.issue(key, tag + " lists " + std::to_string(v.size()) + " files for " +
+                                          std::to_string(shapes) + " shapes in point_files (one per shape, same order)"));
     }
     const std::string e = p.getString("evaluation");
     if (e != "standard" && e != "reference")
@@ -196,6 +230,9 @@ AnalysisSettings analysisSettings(const Parameters& p) {
   }
   if (p.given("mesh_files")) s.meshFiles = p.getPathList("mesh_files");
   if (p.given("template_mesh")) s.templateMesh = p.getPath("template_mesh");
+  if (p.given("ground_truth_files")) s.groundTruthFiles = p.getPathList("ground_truth_files");
+  if (p.given("ground_truth_point_files")) s.groundTruthPointFiles = p.getPathList("ground_truth_point_files");
+  if (p.given("ground_truth_transforms")) s.groundTruthTransforms = p.getPathList("ground_truth_transforms");
   s.outputDir = p.getPath("output_dir");
   s.evaluationPrimary = p.getString("evaluation");
   const int samples = p.getInt("specificity_samples");

@@ -161,6 +161,33 @@ void groupTable(std::ostream& h, const AnalysisResults& r, const Figures& f) {
   pictureRows(h, f.groups);
 }
 
+void correspondenceSection(std::ostream& h, const AnalysisResults& r, const Figures& f) {
+  const CorrespondenceErrorResult& c = r.correspondenceError;
+  if (!c.available) return;
+  h << "<h2 id=\"correspondence\">Correspondence error</h2>\n<p class=\"note\">Against the ground-truth points of "
+    << c.shapes << " shapes (" << c.groundTruthPoints
+    << " each): per particle, the RMS spread across shapes of the ground-truth parameter it lands on, as a position on "
+       "the Procrustes mean of the ground truth, in units of the mean particle spacing there "
+       "(docs/algorithms/correspondence-error.md). 0 is perfect correspondence.</p>\n<table>\n";
+  auto row = [&](const std::string& k, const std::string& v) {
+    h << "<tr><th class=\"l\">" << xmlEscape(k) << "</th><td>" << xmlEscape(v) << "</td></tr>\n";
+  };
+  row("median", g4(c.median));
+  row("90th percentile", g4(c.p90));
+  row("max", g4(c.max));
+  row("mean", g4(c.mean));
+  row("particles with error >= 0.7", std::to_string((c.error.array() >= 0.7).count()) + " of " +
+                                          std::to_string(c.error.size()));
+  row("ground truth farther than " + g4(c.coverageSpacings) + " spacings from every particle (mean, worst shape)",
+      g4(100 * c.uncoveredFraction.mean()) + " %, " + g4(100 * c.uncoveredFraction.maxCoeff()) + " %");
+  row("largest gap (spacings, worst shape)", g4(c.largestGap.maxCoeff()));
+  Eigen::Index worst = 0;
+  c.shapeError.maxCoeff(&worst);
+  row("shape with the largest error", c.subjectNames[std::size_t(worst)] + " (" + g4(c.shapeError(worst)) + ")");
+  h << "</table>\n";
+  figureBlock(h, f.correspondence);
+}
+
 void outputsList(std::ostream& h, const std::string& outputDir, const ReportOptions& o) {
   h << "<h2 id=\"outputs\">Output files</h2>\n";
   std::vector<std::pair<std::string, std::uintmax_t>> files;
@@ -212,7 +239,9 @@ void writeReport(const AnalysisResults& r, const std::string& outputDir, const R
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>" << xmlEscape(o.title)
     << "</title>\n<style>\n" << kStyle << "</style>\n</head>\n<body>\n<h1>" << xmlEscape(o.title) << "</h1>\n"
     << "<nav><a href=\"#summary\">Summary</a><a href=\"#variance\">Variance</a><a href=\"#shapes\">Shapes</a>"
-       "<a href=\"#evaluation\">Evaluation</a><a href=\"#groups\">Groups</a><a href=\"#outputs\">Files</a></nav>\n";
+       "<a href=\"#evaluation\">Evaluation</a><a href=\"#groups\">Groups</a>"
+    << (r.correspondenceError.available ? "<a href=\"#correspondence\">Correspondence</a>" : "")
+    << "<a href=\"#outputs\">Files</a></nav>\n";
   summary(h, r, surfaces);
   varianceTable(h, r, o, f);
   h << "<h2 id=\"shapes\">Mean shape and modes</h2>\n";
@@ -231,6 +260,7 @@ void writeReport(const AnalysisResults& r, const std::string& outputDir, const R
     figureBlock(h, figs);
   }
   groupTable(h, r, f);
+  correspondenceSection(h, r, f);
   outputsList(h, outputDir, o);
   h << "<p class=\"note\">Written by ParticleSSM pssm-analyze.</p>\n</body>\n</html>\n";
   const std::string html = h.str();

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <Eigen/Eigenvalues>
+
 #include "pssm/Analyze/PlotSvg.h"
 #include "pssm/Analyze/ReconstructionNames.h"
 #include "pssm/Analyze/Render.h"
@@ -70,6 +72,78 @@ void evaluationPlots(const EvaluationCurves& c, const std::string& outputDir, co
   f.evaluation.emplace_back(c.definition, figs);
 }
 
+// Correspondence error: histogram over particles, and the reference configuration's particle
+// positions coloured by error class (2D: as is; 3D: projected on its principal planes).
+void correspondencePlots(const CorrespondenceErrorResult& c, const std::string& outputDir, const ReportOptions& o,
+                         Figures& f) {
+  if (!c.available || c.error.size() == 0) return;
+  const double top = std::max(c.max, 1e-12);
+  const double width = top <= 2 ? 0.05 : top <= 5 ? 0.1 : std::ceil(top / 40);
+  const int bins = std::max(1, int(std::ceil(top / width + 1e-9)));
+  std::vector<double> count(static_cast<std::size_t>(bins), 0.0), centre(static_cast<std::size_t>(bins));
+  for (Eigen::Index i = 0; i < c.error.size(); ++i)
+    count[std::size_t(std::min(bins - 1, int(c.error(i) / width)))] += 1;
+  for (int b = 0; b < bins; ++b) centre[std::size_t(b)] = (b + 0.5) * width;
+  PlotSpec h;
+  h.title = "Correspondence error per particle";
+  h.xLabel = "error (mean particle spacings)";
+  h.yLabel = "particles";
+  h.includeZeroY = true;
+  PlotSeries bars;
+  bars.label = "";
+  bars.x = centre;
+  bars.y = count;
+  bars.bars = true;
+  h.series.push_back(bars);
+  f.correspondence.push_back(plot(outputDir, o, "correspondence_error_histogram", h,
+                                  "RMS spread across shapes of the ground-truth parameter each particle lands on"));
+
+  const int D = int(c.meanPositions.cols());
+  const Eigen::RowVectorXd centroid = c.meanPositions.colwise().mean();
+  const Eigen::MatrixXd X = c.meanPositions.rowwise() - centroid;
+  Eigen::MatrixXd axes = Eigen::MatrixXd::Identity(D, D);
+  if (D == 3) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(X.transpose() * X);
+    for (int a = 0; a < 3; ++a) {  // descending spread, sign: largest component positive
+      Eigen::VectorXd v = eig.eigenvectors().col(2 - a);
+      Eigen::Index big = 0;
+      v.cwiseAbs().maxCoeff(&big);
+      axes.col(a) = v(big) < 0 ? Eigen::VectorXd(-v) : v;
+    }
+  }
+  const Eigen::MatrixXd Y = X * axes;
+  const double edges[] = {0.1, 0.3, 0.7};
+  const char* labels[] = {"< 0.1", "0.1 - 0.3", "0.3 - 0.7", ">= 0.7"};
+  const char* colours[] = {"#1a9850", "#91cf60", "#fc8d59", "#d73027"};
+  const std::vector<std::pair<int, int>> planes = D == 2 ? std::vector<std::pair<int, int>>{{0, 1}}
+                                                         : std::vector<std::pair<int, int>>{{0, 1}, {0, 2}};
+  for (const auto& [u, v] : planes) {
+    PlotSpec m;
+    m.title = D == 2 ? "Error on the reference configuration"
+                     : "Error on the reference, principal axes " + std::to_string(u + 1) + "-" + std::to_string(v + 1);
+    m.xLabel = D == 2 ? "x" : "axis " + std::to_string(u + 1);
+    m.yLabel = D == 2 ? "y" : "axis " + std::to_string(v + 1);
+    for (int k = 0; k < 4; ++k) {
+      PlotSeries ser;
+      ser.label = labels[k];
+      ser.colour = colours[k];
+      ser.line = false;
+      for (Eigen::Index i = 0; i < Y.rows(); ++i) {
+        const double e = c.error(i);
+        const int cls = e < edges[0] ? 0 : e < edges[1] ? 1 : e < edges[2] ? 2 : 3;
+        if (cls != k) continue;
+        ser.x.push_back(Y(i, u));
+        ser.y.push_back(Y(i, v));
+      }
+      if (!ser.x.empty()) m.series.push_back(ser);
+    }
+    f.correspondence.push_back(plot(outputDir, o,
+                                    "correspondence_error_map_" + std::to_string(u + 1) + std::to_string(v + 1), m,
+                                    "Mean landing positions of the particles on the reference configuration, by error "
+                                    "(mean particle spacings)"));
+  }
+}
+
 }  // namespace
 
 void makePlots(const AnalysisResults& r, const std::string& outputDir, const ReportOptions& o, Figures& f) {
@@ -116,6 +190,7 @@ void makePlots(const AnalysisResults& r, const std::string& outputDir, const Rep
   const EvaluationCurves* order[2] = {&r.evaluationStandard, &r.evaluationReference};
   if (r.evaluationPrimary == "reference") std::swap(order[0], order[1]);
   for (const EvaluationCurves* c : order) evaluationPlots(*c, outputDir, o, f);
+  correspondencePlots(r.correspondenceError, outputDir, o, f);
 
   if (K >= 2 && r.scores.rows() == r.shapes.cols() && r.scores.cols() >= 2) {
     PlotSpec s;

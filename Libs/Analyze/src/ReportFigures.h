@@ -29,6 +29,7 @@ struct Figures {
   std::vector<Figure> scatter;                      ///< PCA scores by group
   std::vector<PictureRow> shapes;                   ///< mean and modes
   std::vector<PictureRow> groups;                   ///< group differences on the mean
+  std::vector<Figure> correspondence;               ///< correspondence-error histogram and maps
 };
 
 /// SVG plots into outputDir/options.imageDir.

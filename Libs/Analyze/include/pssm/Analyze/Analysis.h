@@ -29,6 +29,13 @@ struct AnalysisSettings {
   GroupStatisticsOptions groups;
   std::vector<double> modeSigmas = {-2, -1, 1, 2};
   int modeFiles = 5;  ///< leading modes written as particle files (each at every modeSigmas value)
+  /// Correspondence error (docs/algorithms/correspondence-error.md), all optional: one
+  /// ground-truth point file per shape, the particle files compared with them (the optimizer's
+  /// local particles; empty = pointFiles) and per-shape transforms from the particles' frame to
+  /// the ground truth's (pssm-groom's .transform.txt; empty = the same frame).
+  std::vector<std::string> groundTruthFiles;
+  std::vector<std::string> groundTruthPointFiles;
+  std::vector<std::string> groundTruthTransforms;
   /// Where each setting came from, for messages ("analysis.xml:7"); may be empty.
   std::string source;
 };

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "pssm/Analyze/CorrespondenceError.h"
 #include "pssm/Common/Types.h"
 
 namespace pssm {
@@ -108,6 +109,9 @@ struct AnalysisResults {
   Vector parallelAnalysisThreshold;  ///< K: 95th percentile of permuted-data eigenvalues
   std::string pairCorrection;     ///< "none" (2 groups) or "fdr_bh" (Benjamini-Hochberg across pairs)
   std::vector<GroupComparison> groupComparisons;  ///< one per pair of groups, in groupNames order
+
+  // ---- correspondence error against ground truth (optional; available = false when not given)
+  CorrespondenceErrorResult correspondenceError;
 
   // ---- helpers (layout above)
   /// Shape vector (length D) as particles x dims rows.

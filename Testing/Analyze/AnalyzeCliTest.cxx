@@ -298,6 +298,11 @@ TEST_F(AnalyzeCli, CorrespondenceErrorOnlyFromDirectoriesUndoesTheGroomTransform
   EXPECT_EQ(coverage.rfind("subject,shape_error,mean_spacing,uncovered_fraction,largest_gap,particle_file,"
                            "ground_truth_file\nell_00_DT_local,", 0), 0u) << coverage;
   EXPECT_NE(coverage.find((dir_ / "gt" / "ell_04.particles").string()), std::string::npos) << coverage;
+  // The same files for any thread count.
+  ASSERT_EQ(run(common + " --ground-truth-transforms " + (dir_ / "groomed").string() + " --threads 1 -o " +
+                (dir_ / "t1").string()).code, 0);
+  for (const std::string name : {"correspondence_error.csv", "correspondence_coverage.csv", "correspondence_error.json"})
+    EXPECT_EQ(slurp(dir_ / "t1" / name), slurp(dir_ / "ok" / name)) << name;
   // Without the transforms the frames differ by the centring translation: a large error.
   r = run(common + " -o " + (dir_ / "noxf").string());
   ASSERT_EQ(r.code, 0) << r.err;

@@ -227,6 +227,24 @@ TEST(CorrespondenceError, ASimilarityOfOneShapesParticlesAndGroundTruthChangesNo
   EXPECT_GT(computeCorrespondenceError(p3, g).max, before.max + 0.5);
 }
 
+TEST(CorrespondenceError, AMirroredShapeIsHandledWhenTheReferenceComesFromTheUnmirroredGroundTruth) {
+  // pssm-groom's reflect step mirrors a shape: its particles and (moved into their frame) its
+  // ground truth are mirror images of the others. Procrustes cannot undo a mirror, so the
+  // reference is built from the ground truth as generated; the local interpolation maps mirrored
+  // points as well as any other affine image.
+  std::vector<PointMatrix> p, g;
+  irregularCohort(p, g);
+  const auto before = computeCorrespondenceError(p, g);
+  auto pm = p, gm = g;
+  pm[1].col(0) *= -1;
+  gm[1].col(0) *= -1;
+  const auto mirrored = computeCorrespondenceError(pm, gm, {}, g);
+  for (Eigen::Index i = 0; i < before.error.size(); ++i)
+    EXPECT_NEAR(mirrored.error(i), before.error(i), 1e-8 * (1 + before.error(i))) << i;
+  // Built from the mirrored sets instead, the reference is a blur of an outline and its mirror.
+  EXPECT_GT(std::abs(computeCorrespondenceError(pm, gm).median - before.median), 1e-3);
+}
+
 TEST(CorrespondenceError, ScalingEverythingByFourLeavesTheFigureUnchanged) {
   std::vector<PointMatrix> p, g;
   irregularCohort(p, g);

@@ -108,7 +108,8 @@ std::string g4(double v) {
 
 CorrespondenceErrorResult computeCorrespondenceError(const std::vector<PointMatrix>& particles,
                                                      const std::vector<PointMatrix>& groundTruth,
-                                                     const CorrespondenceErrorOptions& o) {
+                                                     const CorrespondenceErrorOptions& o,
+                                                     const std::vector<PointMatrix>& referenceSets) {
   const std::size_t N = particles.size();
   if (N < 2) throw InvalidArgument("correspondence error: need at least 2 shapes, got " + std::to_string(N));
   if (groundTruth.size() != N)
@@ -132,6 +133,15 @@ CorrespondenceErrorResult computeCorrespondenceError(const std::vector<PointMatr
     if (!particles[s].allFinite() || !groundTruth[s].allFinite())
       throw InvalidArgument("correspondence error: " + which + " has a non-finite coordinate");
   }
+  if (!referenceSets.empty()) {
+    if (referenceSets.size() != N)
+      throw InvalidArgument("correspondence error: " + std::to_string(referenceSets.size()) +
+                            " reference ground-truth sets for " + std::to_string(N) + " shapes");
+    for (std::size_t s = 0; s < N; ++s)
+      if (referenceSets[s].rows() != ng || referenceSets[s].cols() != D || !referenceSets[s].allFinite())
+        throw InvalidArgument("correspondence error: the reference ground truth of shape " + std::to_string(s + 1) +
+                              " does not match its ground truth's size or is not finite");
+  }
   if (!(o.coverageSpacings > 0)) throw InvalidArgument("correspondence error: coverage spacings must be > 0");
 
   CorrespondenceErrorResult r;
@@ -146,7 +156,7 @@ CorrespondenceErrorResult computeCorrespondenceError(const std::vector<PointMatr
   // construction).
   ProcrustesOptions po;
   po.scaling = true;
-  r.reference = generalizedProcrustes(groundTruth, po).mean;
+  r.reference = generalizedProcrustes(referenceSets.empty() ? groundTruth : referenceSets, po).mean;
 
   const int k = int(std::min<Eigen::Index>(ng, o.neighbours > 0 ? o.neighbours : (D == 2 ? 4 : 8)));
   std::vector<PointMatrix> mapped(N, PointMatrix(np, D));
@@ -226,7 +236,7 @@ CorrespondenceErrorResult correspondenceErrorFromFiles(const std::vector<std::st
     throw InvalidArgument("correspondence error: need at least 2 shapes, got " + std::to_string(particleFiles.size()));
   const int D = dims > 0 ? dims : int(readParticles(particleFiles.front(), 0).cols());
   const std::vector<PointMatrix> particles = readParticleSet(particleFiles, D);
-  std::vector<PointMatrix> gt;
+  std::vector<PointMatrix> gt, asRead;
   for (const auto& f : groundTruthFiles) {
     gt.push_back(readParticles(f, D));
     if (gt.back().rows() != gt.front().rows())
@@ -234,6 +244,7 @@ CorrespondenceErrorResult correspondenceErrorFromFiles(const std::vector<std::st
                                      groundTruthFiles.front() + "' has " + std::to_string(gt.front().rows()) +
                                      " (row k of every ground-truth file must be the same parameter value)");
   }
+  if (!transformFiles.empty()) asRead = gt;
   for (std::size_t s = 0; s < transformFiles.size(); ++s) {
     const Matrix4 T = readTransformText(transformFiles[s]);
     // T maps the particles' frame to the ground truth's; the ground truth moves by T^-1.
@@ -252,7 +263,7 @@ CorrespondenceErrorResult correspondenceErrorFromFiles(const std::vector<std::st
       gt[s].row(j) = (Ainv * (x - t)).transpose();
     }
   }
-  CorrespondenceErrorResult r = computeCorrespondenceError(particles, gt, options);
+  CorrespondenceErrorResult r = computeCorrespondenceError(particles, gt, options, asRead);
   r.subjectNames.clear();
   for (const auto& f : particleFiles) r.subjectNames.push_back(stemOf(f));
   r.particleFiles = particleFiles;

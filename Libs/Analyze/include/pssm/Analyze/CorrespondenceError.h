@@ -52,13 +52,18 @@ struct CorrespondenceErrorResult {
 /// The computation. particles[s] and groundTruth[s] are in the same frame per shape; every
 /// particles[s] has the same n_p >= 2 rows, every groundTruth[s] the same n_g >= 3 rows, one
 /// dimension D (2 or 3) throughout; N >= 2. Throws InvalidArgument otherwise (naming the shape).
+/// referenceSets: the ground truth the reference configuration is built from (empty = groundTruth);
+/// the same sets in another frame per shape, e.g. before a groom step mirrored some shapes (a
+/// mirror is not a Procrustes motion, the local interpolation does not mind it).
 CorrespondenceErrorResult computeCorrespondenceError(const std::vector<PointMatrix>& particles,
                                                      const std::vector<PointMatrix>& groundTruth,
-                                                     const CorrespondenceErrorOptions& options = {});
+                                                     const CorrespondenceErrorOptions& options = {},
+                                                     const std::vector<PointMatrix>& referenceSets = {});
 
 /// Reads the files and computes. transformFiles: empty, or one 4x4 text transform per shape
 /// (pssm-groom's `<name>.transform.txt`, groomed -> original) mapping the particles' frame to the
-/// ground truth's; the ground truth is moved by its inverse. dims: expected dimension (0 = infer
+/// ground truth's; the ground truth is moved by its inverse (the reference configuration is built
+/// from the ground truth as read). dims: expected dimension (0 = infer
 /// from the first particle file). ParseError/IOError name the file (and line) of a bad input:
 /// count mismatches, missing files, a dimension or point-count mismatch.
 CorrespondenceErrorResult correspondenceErrorFromFiles(const std::vector<std::string>& particleFiles,

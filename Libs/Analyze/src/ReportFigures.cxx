@@ -84,6 +84,8 @@ void correspondencePlots(const CorrespondenceErrorResult& c, const std::string& 
   for (Eigen::Index i = 0; i < c.error.size(); ++i)
     count[std::size_t(std::min(bins - 1, int(c.error(i) / width)))] += 1;
   for (int b = 0; b < bins; ++b) centre[std::size_t(b)] = (b + 0.5) * width;
+  count.push_back(0.0);  // an empty bin past the last keeps the last bar inside the plot area
+  centre.push_back((bins + 0.5) * width);
   PlotSpec h;
   h.title = "Correspondence error per particle";
   h.xLabel = "error (mean particle spacings)";

@@ -15,6 +15,7 @@
 #include "pssm/Common/Exceptions.h"
 #include "pssm/IO/ParticleFile.h"
 #include "pssm/IO/Parameters.h"
+#include "pssm/Statistics/ParallelAnalysis.h"
 
 namespace pssm {
 namespace {
@@ -85,15 +86,6 @@ Eigen::RowVectorXd mapToReference(const PointMatrix& g, const PointMatrix& ref, 
   C.diagonal().array() += lambda;
   const Eigen::MatrixXd M = C.ldlt().solve(B);
   return cr + (p.row(i) - cg) * M;
-}
-
-// Linear interpolation between order statistics at position q (n - 1) of the sorted values.
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * double(v.size() - 1);
-  const std::size_t lo = std::size_t(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
 }
 
 std::string stemOf(const std::string& path) { return std::filesystem::path(path).stem().string(); }
@@ -214,8 +206,8 @@ CorrespondenceErrorResult computeCorrespondenceError(const std::vector<PointMatr
   }
   r.shapeError = (shapeSum / double(np)).cwiseSqrt() / r.meanSpacing;
   const std::vector<double> e(r.error.data(), r.error.data() + np);
-  r.median = quantile(e, 0.5);
-  r.p90 = quantile(e, 0.9);
+  r.median = percentileOf(e, 50);
+  r.p90 = percentileOf(e, 90);
   r.max = r.error.maxCoeff();
   r.mean = r.error.mean();
   for (std::size_t s = 0; s < N; ++s) r.subjectNames.push_back("shape_" + std::to_string(s + 1));

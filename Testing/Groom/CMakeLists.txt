@@ -1,4 +1,4 @@
-pssm_add_gtest(NAME pssmGroomTests SOURCES GroomTest.cxx GroomConfigTest.cxx LIBS ParticleSSM::Groom)
+pssm_add_gtest(NAME pssmGroomTests SOURCES GroomTest.cxx GroomConfigTest.cxx Groom2DTest.cxx LIBS ParticleSSM::Groom)
 pssm_link_itk(pssmGroomTests)
 target_include_directories(pssmGroomTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Image)
 

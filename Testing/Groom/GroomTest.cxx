@@ -22,15 +22,9 @@ struct Subject {
 };
 
 GroomJob writeCohort(const TempDir& dir, const std::vector<Subject>& subjects) {
-  GroomJob job;
-  for (std::size_t i = 0; i < subjects.size(); ++i) {
-    const std::string in = dir.file("seg" + std::to_string(i) + ".nrrd");
-    writeImage<3>(in, voxelize(subjects[i].grid, subjects[i].shape).GetPointer());
-    job.inputs.push_back(in);
-    job.outputs.push_back(dir.file("out/seg" + std::to_string(i) + "_DT.nrrd"));
-  }
-  job.reportPath = dir.file("out/report.csv");
-  return job;
+  return writeCohortOf(dir, subjects, [](const std::string& path, const Subject& s) {
+    writeImage<3>(path, voxelize(s.grid, s.shape).GetPointer());
+  });
 }
 
 Pipeline standardPipeline(const std::string& blurSigma = "") {
@@ -296,21 +290,12 @@ protected:
   }
   /// Runs a small pipeline and returns the error message; checks that nothing new was written.
   std::string failure() {
-    const std::size_t before = dir.count();
     Pipeline p;
     p.add(step("center"));
     p.add(step("crop", {{"pad", "2"}}));
     p.add(step("antialias"));
     p.add(step("distance"));
-    try {
-      p.run(job);
-    } catch (const Error& e) {
-      EXPECT_EQ(dir.count(), before) << "outputs were written";
-      EXPECT_EQ(exitCodeFor(e), 2);
-      return e.what();
-    }
-    ADD_FAILURE() << "no error";
-    return "";
+    return failureOf(p, job, dir);
   }
   void replace(const std::string& path, FloatImage3::Pointer img) { writeImage<3>(path, img.GetPointer()); }
 };

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "SyntheticShapes.h"
+#include "pssm/Common/Exceptions.h"
 #include "pssm/Groom/Pipeline.h"
 #include "pssm/Groom/StepCatalog.h"
 #include "pssm/Groom/Surface.h"
@@ -50,6 +51,34 @@ inline std::unique_ptr<groom::Step> step(const std::string& name, const std::map
   Parameters p(info->table());
   for (const auto& [k, v] : values) p.set(k, v);
   return info->make(p);
+}
+
+/// Inputs seg<i>.nrrd written by write(path, subject), outputs out/seg<i>_DT.nrrd, report out/report.csv.
+template <class Subject, class Write>
+groom::GroomJob writeCohortOf(const TempDir& dir, const std::vector<Subject>& subjects, Write write) {
+  groom::GroomJob job;
+  for (std::size_t i = 0; i < subjects.size(); ++i) {
+    const std::string in = dir.file("seg" + std::to_string(i) + ".nrrd");
+    write(in, subjects[i]);
+    job.inputs.push_back(in);
+    job.outputs.push_back(dir.file("out/seg" + std::to_string(i) + "_DT.nrrd"));
+  }
+  job.reportPath = dir.file("out/report.csv");
+  return job;
+}
+
+/// Runs `p` on `job`, which must fail with exit code 2 and write nothing into `dir`; returns the message.
+inline std::string failureOf(groom::Pipeline& p, const groom::GroomJob& job, const TempDir& dir) {
+  const std::size_t before = dir.count();
+  try {
+    p.run(job);
+  } catch (const Error& e) {
+    EXPECT_EQ(dir.count(), before) << "outputs were written";
+    EXPECT_EQ(exitCodeFor(e), 2);
+    return e.what();
+  }
+  ADD_FAILURE() << "no error";
+  return "";
 }
 
 struct Deviation {

@@ -19,30 +19,37 @@ struct GridSpec {
 /// Implicit function: negative inside (physical coordinates).
 using Implicit = std::function<double(double, double, double)>;
 
-inline FloatImage3::Pointer emptyImage(const GridSpec& g) {
-  auto img = FloatImage3::New();
-  FloatImage3::RegionType region;
-  FloatImage3::PointType origin;
-  FloatImage3::SpacingType spacing;
-  for (unsigned d = 0; d < 3; ++d) {
-    region.SetSize(d, g.size[d]);
-    origin[d] = g.origin[d];
-    spacing[d] = g.spacing[d];
+/// A zero image of D dimensions; the direction rotates the x-y plane by `rotationDegrees`.
+template <unsigned D>
+typename FloatImage<D>::Pointer zeroImage(const double* origin, const double* spacing, const unsigned* size,
+                                          double rotationDegrees) {
+  auto img = FloatImage<D>::New();
+  typename FloatImage<D>::RegionType region;
+  typename FloatImage<D>::PointType o;
+  typename FloatImage<D>::SpacingType sp;
+  for (unsigned d = 0; d < D; ++d) {
+    region.SetSize(d, size[d]);
+    o[d] = origin[d];
+    sp[d] = spacing[d];
   }
-  FloatImage3::DirectionType dir;
+  typename FloatImage<D>::DirectionType dir;
   dir.SetIdentity();
-  const double a = g.rotationZDegrees * M_PI / 180;
+  const double a = rotationDegrees * M_PI / 180;
   dir(0, 0) = std::cos(a);
   dir(0, 1) = -std::sin(a);
   dir(1, 0) = std::sin(a);
   dir(1, 1) = std::cos(a);
   img->SetRegions(region);
-  img->SetOrigin(origin);
-  img->SetSpacing(spacing);
+  img->SetOrigin(o);
+  img->SetSpacing(sp);
   img->SetDirection(dir);
   img->Allocate();
   img->FillBuffer(0.0f);
   return img;
+}
+
+inline FloatImage3::Pointer emptyImage(const GridSpec& g) {
+  return zeroImage<3>(g.origin, g.spacing, g.size, g.rotationZDegrees);
 }
 
 /// 0/1 image: `value` where f < 0 at the voxel centre.

@@ -49,7 +49,7 @@ const ParameterTable& blurTable() {
 }
 
 namespace {
-class BlurStep : public Step {
+class BlurStep : public StepIn2DAnd3D<BlurStep> {
 public:
   explicit BlurStep(const Parameters& p)
       : automatic_(p.getString("sigma") == "auto"), inVoxels_(p.getBool("sigma_in_voxels")),
@@ -59,11 +59,13 @@ public:
   }
   std::string name() const override { return "blur"; }
   bool accepts(ImageKind k) const override { return k == ImageKind::Distance; }
-  void apply(SubjectState& s) const override {
-    const double h = minSpacing(s.image.GetPointer());
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
+    typename FloatImage<D>::Pointer& image = s.imageOf<D>();
+    const double h = minSpacing<D>(image.GetPointer());
     double sigma = inVoxels_ ? sigma_ * h : sigma_;
     if (automatic_) {
-      const FeatureSizeEstimate est = estimateFeatureSize<3>(s.image.GetPointer());
+      const FeatureSizeEstimate est = estimateFeatureSize<D>(image.GetPointer());
       sigma = std::min(fraction_ * est.localFeatureSize, maxVoxels_ * h);
       log::info("subject " + s.name + ": blur auto sigma " + formatDouble(sigma) + " (local feature size " +
                 formatDouble(est.localFeatureSize) + (est.insideMin ? ", a wall" : ", a gap") + ")");
@@ -73,14 +75,14 @@ public:
         return;
       }
     }
-    const double before = preserve_ ? levelSetVolume<3>(s.image.GetPointer(), h) : 0.0;
-    FloatImage3::Pointer original = s.image;
-    s.image = gaussianBlur<3>(original.GetPointer(), sigma);
-    if (preserve_ && !shiftToVolume<3>(s.image.GetPointer(), before, h))
+    const double before = preserve_ ? levelSetVolume<D>(image.GetPointer(), h) : 0.0;
+    typename FloatImage<D>::Pointer original = image;
+    image = gaussianBlur<D>(original.GetPointer(), sigma);
+    if (preserve_ && !shiftToVolume<D>(image.GetPointer(), before, h))
       s.warnings.push_back("blur: interior volume could not be restored within 3 voxels; left unshifted");
     if (maxShift_ > 0) {
       const float m = float(maxShift_ * h);
-      float* out = s.image->GetBufferPointer();
+      float* out = image->GetBufferPointer();
       const float* in = original->GetBufferPointer();
       const std::size_t n = original->GetLargestPossibleRegion().GetNumberOfPixels();
       for (std::size_t i = 0; i < n; ++i) out[i] = in[i] + std::clamp(out[i] - in[i], -m, m);
@@ -103,7 +105,7 @@ const ParameterTable& reflectTable() {
                      "Mirrors the listed subjects (e.g. left structures among right ones) about the plane through "
                      "the physical origin perpendicular to axis; run after center so that plane passes through the "
                      "shape. Needs identity image directions (resample first otherwise).");
-    t.add("axis", ParamType::String, "X", "X, Y or Z.");
+    t.add("axis", ParamType::String, "X", "X, Y or Z (2D images: X or Y).");
     t.add("subjects", ParamType::StringList, "", "Names of the subjects to reflect (input file names without extension).");
     t.addNoDefault("subjects_file", ParamType::Path,
                    "A table of subjects: lines 'name,flag' (flag 1 = reflect, 0 = keep; a first line whose flag is "
@@ -118,7 +120,7 @@ const ParameterTable& reflectTable() {
   return t;
 }
 namespace {
-class ReflectStep : public Step {
+class ReflectStep : public StepIn2DAnd3D<ReflectStep> {
 public:
   explicit ReflectStep(const Parameters& p) {
     const std::string a = p.getString("axis");
@@ -128,14 +130,20 @@ public:
   }
   std::string name() const override { return "reflect"; }
   bool accepts(ImageKind k) const override { return k != ImageKind::Raw; }
+  std::string refuses(unsigned dimension) const override {
+    if (axis_ < dimension) return {};
+    return "axis Z has no meaning in a 2D image (a 2D shape is mirrored about the line x = 0 with axis X, y = 0 "
+           "with axis Y)";
+  }
   void checkSubjects(const std::vector<std::string>& names) const override {
     const std::set<std::string> known(names.begin(), names.end());
     for (const auto& s : subjects_)
       if (!known.count(s)) throw InvalidArgument("reflect: subject '" + s + "' is not in the cohort");
   }
-  void apply(SubjectState& s) const override {
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
     if (!subjects_.count(s.name)) return;
-    s.image = reflectAboutOrigin<3>(s.image.GetPointer(), axis_);
+    s.imageOf<D>() = reflectAboutOrigin<D>(s.imageOf<D>().GetPointer(), axis_);
     Matrix4 R = Matrix4::Identity();
     R(axis_, axis_) = -1;
     s.toOriginal = s.toOriginal * R;

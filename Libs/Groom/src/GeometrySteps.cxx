@@ -29,7 +29,7 @@ const ParameterTable& resampleTable() {
   return t;
 }
 namespace {
-class ResampleStep : public Step {
+class ResampleStep : public StepIn2DAnd3D<ResampleStep> {
 public:
   explicit ResampleStep(const Parameters& p)
       : spacing_(p.getDouble("spacing")), cap_(p.getDouble("max_spacing")),
@@ -37,23 +37,30 @@ public:
   std::string name() const override { return "resample"; }
   bool accepts(ImageKind k) const override { return k != ImageKind::Raw; }
   bool needsCohort() const override { return spacing_ == 0; }
-  CohortSummary summarize(const SubjectState& s) const override { return {{minSpacing(s.image.GetPointer())}, {}}; }
+  template <unsigned D>
+  CohortSummary summarizeIn(const SubjectState& s) const {
+    CohortSummary out;
+    out.numbers = {minSpacing<D>(s.imageOf<D>().GetPointer())};
+    return out;
+  }
   void prepare(const std::vector<CohortSummary>& summaries, const std::vector<std::string>&) override {
     double finest = std::numeric_limits<double>::infinity();
     for (const auto& s : summaries) finest = std::min(finest, s.numbers.at(0));
     if (cap_ > 0) finest = std::min(finest, cap_);
     chosen_ = finest;
   }
-  void apply(SubjectState& s) const override {
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
     const double sp = spacing_ > 0 ? spacing_ : chosen_;
     if (!(sp > 0)) throw InvalidArgument("resample: the cohort spacing was not determined");
-    const ImageGrid<3> in = gridOf<3>(s.image.GetPointer());
-    const ImageGrid<3> out = isotropicCoveringGrid<3>(in, sp);
+    typename FloatImage<D>::Pointer& image = s.imageOf<D>();
+    const ImageGrid<D> in = gridOf<D>(image.GetPointer());
+    const ImageGrid<D> out = isotropicCoveringGrid<D>(in, sp);
     if (out == in) return;
     if (s.kind == ImageKind::Binary)
-      s.image = resampleBinary<3>(s.image.GetPointer(), out, iterations_, rms_);
+      image = resampleBinary<D>(image.GetPointer(), out, iterations_, rms_);
     else
-      s.image = resample<3>(s.image.GetPointer(), out, Interpolation::Linear, true);
+      image = resample<D>(image.GetPointer(), out, Interpolation::Linear, true);
   }
 
 private:
@@ -84,29 +91,31 @@ const ParameterTable& centerTable() {
   return t;
 }
 namespace {
-class CenterStep : public Step {
+class CenterStep : public StepIn2DAnd3D<CenterStep> {
 public:
   explicit CenterStep(const Parameters& p) : bbox_(p.getString("method") == "bbox"), snap_(p.getBool("snap_to_grid")) {}
   std::string name() const override { return "center"; }
   bool accepts(ImageKind k) const override { return k != ImageKind::Raw; }
-  void apply(SubjectState& s) const override {
-    auto ls = insideLevelSet(s);
-    PhysVec<3> c{}, lo{}, hi{};
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
+    auto ls = insideLevelSet<D>(s);
+    PhysVec<D> c{}, lo{}, hi{};
     bool ok = false;
     if (bbox_) {
-      ok = boundingBoxBelow<3>(ls.GetPointer(), 0.0f, lo, hi);
-      for (unsigned d = 0; d < 3; ++d) c[d] = 0.5 * (lo[d] + hi[d]);
+      ok = boundingBoxBelow<D>(ls.GetPointer(), 0.0f, lo, hi);
+      for (unsigned d = 0; d < D; ++d) c[d] = 0.5 * (lo[d] + hi[d]);
     } else {
-      ok = centerOfMassBelow<3>(ls.GetPointer(), 0.0f, c);
+      ok = centerOfMassBelow<D>(ls.GetPointer(), 0.0f, c);
     }
     if (!ok) throw InvalidArgument("center: the shape is empty");
-    const ImageGrid<3> g = gridOf<3>(s.image.GetPointer());
+    FloatImage<D>* image = s.imageOf<D>().GetPointer();
+    const ImageGrid<D> g = gridOf<D>(image);
     if (snap_ && g.identityDirection())
-      for (unsigned d = 0; d < 3; ++d) c[d] = g.origin[d] - g.spacing[d] * std::round((g.origin[d] - c[d]) / g.spacing[d]);
-    auto origin = s.image->GetOrigin();
-    for (unsigned d = 0; d < 3; ++d) origin[d] -= c[d];
-    s.image->SetOrigin(origin);
-    s.toOriginal = s.toOriginal * translation(c[0], c[1], c[2]);
+      for (unsigned d = 0; d < D; ++d) c[d] = g.origin[d] - g.spacing[d] * std::round((g.origin[d] - c[d]) / g.spacing[d]);
+    auto origin = image->GetOrigin();
+    for (unsigned d = 0; d < D; ++d) origin[d] -= c[d];
+    image->SetOrigin(origin);
+    s.toOriginal = s.toOriginal * translation(c[0], c[1], D == 3 ? c[D - 1] : 0.0);
   }
 
 private:
@@ -129,64 +138,77 @@ const ParameterTable& cropTable() {
   return t;
 }
 namespace {
-class CropStep : public Step {
+class CropStep : public StepIn2DAnd3D<CropStep> {
 public:
   explicit CropStep(const Parameters& p) : pad_(p.getInt("pad")) {}
   std::string name() const override { return "crop"; }
   bool accepts(ImageKind k) const override { return k != ImageKind::Raw; }
   bool needsCohort() const override { return true; }
-  CohortSummary summarize(const SubjectState& s) const override {
-    auto ls = insideLevelSet(s);
-    PhysVec<3> lo{}, hi{};
-    if (!boundingBoxBelow<3>(ls.GetPointer(), 0.0f, lo, hi)) throw InvalidArgument("crop: the shape is empty");
-    const ImageGrid<3> g = gridOf<3>(s.image.GetPointer());
+  /// numbers: box lo (D), box hi (D), origin (D), spacing (D), identity direction (1 or 0)
+  template <unsigned D>
+  CohortSummary summarizeIn(const SubjectState& s) const {
+    auto ls = insideLevelSet<D>(s);
+    PhysVec<D> lo{}, hi{};
+    if (!boundingBoxBelow<D>(ls.GetPointer(), 0.0f, lo, hi)) throw InvalidArgument("crop: the shape is empty");
+    const ImageGrid<D> g = gridOf<D>(s.imageOf<D>().GetPointer());
     CohortSummary out;
-    out.numbers = {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
-    for (unsigned d = 0; d < 3; ++d) out.numbers.push_back(g.origin[d]);
-    for (unsigned d = 0; d < 3; ++d) out.numbers.push_back(g.spacing[d]);
+    for (const PhysVec<D>* v : std::initializer_list<const PhysVec<D>*>{&lo, &hi, &g.origin, &g.spacing}) out.numbers.insert(out.numbers.end(), v->begin(), v->end());
     out.numbers.push_back(g.identityDirection() ? 1.0 : 0.0);
     return out;
   }
   void prepare(const std::vector<CohortSummary>& sums, const std::vector<std::string>& names) override {
     if (sums.empty()) return;
-    auto gridFrom = [](const CohortSummary& s) {
-      ImageGrid<3> g;
-      for (unsigned d = 0; d < 3; ++d) {
-        g.origin[d] = s.numbers[6 + d];
-        g.spacing[d] = s.numbers[9 + d];
-      }
-      return g;
-    };
-    const ImageGrid<3> first = gridFrom(sums[0]);
-    PhysVec<3> lo = ImageGrid<3>::filled(std::numeric_limits<double>::infinity()),
-               hi = ImageGrid<3>::filled(-std::numeric_limits<double>::infinity());
-    for (std::size_t i = 0; i < sums.size(); ++i) {
-      const auto& n = sums[i].numbers;
-      if (n[12] != 1.0 || !gridFrom(sums[i]).latticeAligned(first))
-        throw InvalidArgument("crop: subject " + names[i] + " is not on the same voxel lattice as subject " + names[0] +
-                              " (spacing, direction or a fractional origin offset differ); add resample (and center) "
-                              "before crop");
-      for (unsigned d = 0; d < 3; ++d) {
-        lo[d] = std::min(lo[d], n[d]);
-        hi[d] = std::max(hi[d], n[3 + d]);
-      }
-    }
-    grid_ = ImageGrid<3>();
-    for (unsigned d = 0; d < 3; ++d) {
-      const double s = first.spacing[d], o = first.origin[d];
-      const double k0 = std::floor((lo[d] - o) / s + 1e-6) - pad_, k1 = std::ceil((hi[d] - o) / s - 1e-6) + pad_;
-      grid_.origin[d] = o + k0 * s;
-      grid_.spacing[d] = s;
-      grid_.size[d] = std::size_t(k1 - k0 + 1);
-    }
+    if (sums[0].dimension == 2) prepareIn<2>(sums, names, grid2_);
+    else prepareIn<3>(sums, names, grid3_);
   }
-  void apply(SubjectState& s) const override {
-    s.image = resample<3>(s.image.GetPointer(), grid_, Interpolation::Nearest, s.kind != ImageKind::Binary, 0.0f);
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
+    const ImageGrid<D>& grid = [&]() -> const ImageGrid<D>& {
+      if constexpr (D == 2) return grid2_;
+      else return grid3_;
+    }();
+    s.imageOf<D>() =
+        resample<D>(s.imageOf<D>().GetPointer(), grid, Interpolation::Nearest, s.kind != ImageKind::Binary, 0.0f);
   }
 
 private:
+  template <unsigned D>
+  void prepareIn(const std::vector<CohortSummary>& sums, const std::vector<std::string>& names, ImageGrid<D>& grid) {
+    auto gridFrom = [](const CohortSummary& s) {
+      ImageGrid<D> g;
+      for (unsigned d = 0; d < D; ++d) {
+        g.origin[d] = s.numbers[2 * D + d];
+        g.spacing[d] = s.numbers[3 * D + d];
+      }
+      return g;
+    };
+    const ImageGrid<D> first = gridFrom(sums[0]);
+    PhysVec<D> lo = ImageGrid<D>::filled(std::numeric_limits<double>::infinity()),
+               hi = ImageGrid<D>::filled(-std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+      const auto& n = sums[i].numbers;
+      if (n[4 * D] != 1.0 || !gridFrom(sums[i]).latticeAligned(first))
+        throw InvalidArgument("crop: subject " + names[i] + " is not on the same voxel lattice as subject " + names[0] +
+                              " (spacing, direction or a fractional origin offset differ); add resample (and center) "
+                              "before crop");
+      for (unsigned d = 0; d < D; ++d) {
+        lo[d] = std::min(lo[d], n[d]);
+        hi[d] = std::max(hi[d], n[D + d]);
+      }
+    }
+    grid = ImageGrid<D>();
+    for (unsigned d = 0; d < D; ++d) {
+      const double s = first.spacing[d], o = first.origin[d];
+      const double k0 = std::floor((lo[d] - o) / s + 1e-6) - pad_, k1 = std::ceil((hi[d] - o) / s - 1e-6) + pad_;
+      grid.origin[d] = o + k0 * s;
+      grid.spacing[d] = s;
+      grid.size[d] = std::size_t(k1 - k0 + 1);
+    }
+  }
+
   int pad_;
-  ImageGrid<3> grid_;
+  ImageGrid<2> grid2_;
+  ImageGrid<3> grid3_;
 };
 }  // namespace
 std::unique_ptr<Step> make_crop(const Parameters& p) { return std::make_unique<CropStep>(p); }

@@ -40,7 +40,7 @@ const ParameterTable& binarizeTable() {
 }
 
 namespace {
-class BinarizeStep : public Step {
+class BinarizeStep : public StepIn2DAnd3D<BinarizeStep> {
 public:
   explicit BinarizeStep(const Parameters& p)
       : hasLabel_(p.has("label")), hasThreshold_(p.has("threshold")),
@@ -50,16 +50,18 @@ public:
   std::string name() const override { return "binarize"; }
   bool accepts(ImageKind k) const override { return k == ImageKind::Raw; }
   ImageKind produces(ImageKind) const override { return ImageKind::Binary; }
-  void apply(SubjectState& s) const override {
-    FloatImage3::Pointer out;
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
+    typename FloatImage<D>::Pointer& image = s.imageOf<D>();
+    typename FloatImage<D>::Pointer out;
     std::string what;
     if (hasThreshold_) {
-      out = thresholdAbove<3>(s.image.GetPointer(), threshold_);
+      out = thresholdAbove<D>(image.GetPointer(), threshold_);
       what = "no voxel is above the threshold " + formatDouble(threshold_);
     } else {
       float label = label_;
       if (!hasLabel_ || strict_) {
-        std::vector<float> values = distinctValues<3>(s.image.GetPointer(), 16), others;
+        std::vector<float> values = distinctValues<D>(image.GetPointer(), 16), others;
         for (float v : values)
           if (v != background_ && !(hasLabel_ && v == label_)) others.push_back(v);
         if (hasLabel_ && !others.empty())
@@ -75,14 +77,14 @@ public:
           label = others.front();
         }
       }
-      out = selectLabel<3>(s.image.GetPointer(), label);
+      out = selectLabel<D>(image.GetPointer(), label);
       what = "no voxel has the label " + formatDouble(label);
     }
-    const std::size_t n = countForeground<3>(out.GetPointer());
+    const std::size_t n = countForeground<D>(out.GetPointer());
     if (n == 0) throw InvalidArgument("empty segmentation: " + what);
-    s.image = out;
+    s.inputVolume = double(n) * voxelVolume<D>(out.GetPointer());
+    image = out;
     s.kind = ImageKind::Binary;
-    s.inputVolume = double(n) * voxelVolume(out.GetPointer());
   }
 
 private:
@@ -96,7 +98,8 @@ std::unique_ptr<Step> make_binarize(const Parameters& p) { return std::make_uniq
 // ---- isolate, fill_holes -------------------------------------------------------------------------
 const ParameterTable& isolateTable() {
   static const ParameterTable t("groom_isolate",
-                                "Keeps the largest connected component of the segmentation (26-connected in 3D); "
+                                "Keeps the largest connected component of the segmentation (26-connected in 3D, 8-connected "
+                                "in 2D); "
                                 "a warning names how many components were dropped.");
   return t;
 }
@@ -108,23 +111,25 @@ const ParameterTable& fill_holesTable() {
 }
 
 namespace {
-class IsolateStep : public Step {
+class IsolateStep : public StepIn2DAnd3D<IsolateStep> {
 public:
   std::string name() const override { return "isolate"; }
   bool accepts(ImageKind k) const override { return k == ImageKind::Binary; }
-  void apply(SubjectState& s) const override {
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
     std::size_t n = 0;
-    s.image = largestComponent<3>(s.image.GetPointer(), &n);
+    s.imageOf<D>() = largestComponent<D>(s.imageOf<D>().GetPointer(), &n);
     if (n > 1) s.warnings.push_back("isolate: kept the largest of " + std::to_string(n) + " components");
   }
 };
-class FillHolesStep : public Step {
+class FillHolesStep : public StepIn2DAnd3D<FillHolesStep> {
 public:
   std::string name() const override { return "fill_holes"; }
   bool accepts(ImageKind k) const override { return k == ImageKind::Binary; }
-  void apply(SubjectState& s) const override {
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
     std::size_t n = 0;
-    s.image = fillHoles<3>(s.image.GetPointer(), &n);
+    s.imageOf<D>() = fillHoles<D>(s.imageOf<D>().GetPointer(), &n);
     if (n > 0) s.warnings.push_back("fill_holes: filled " + std::to_string(n) + " voxels");
   }
 };
@@ -144,14 +149,15 @@ const ParameterTable& padTable() {
   return t;
 }
 namespace {
-class PadStep : public Step {
+class PadStep : public StepIn2DAnd3D<PadStep> {
 public:
   explicit PadStep(const Parameters& p) : voxels_(unsigned(p.getInt("voxels"))) {}
   std::string name() const override { return "pad"; }
   bool accepts(ImageKind k) const override { return k != ImageKind::Raw; }
-  void apply(SubjectState& s) const override {
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
     if (voxels_ == 0) return;
-    s.image = padImage<3>(s.image.GetPointer(), voxels_, s.kind != ImageKind::Binary);
+    s.imageOf<D>() = padImage<D>(s.imageOf<D>().GetPointer(), voxels_, s.kind != ImageKind::Binary);
   }
 
 private:
@@ -178,19 +184,21 @@ const ParameterTable& antialiasTable() {
   return t;
 }
 namespace {
-class AntialiasStep : public Step {
+class AntialiasStep : public StepIn2DAnd3D<AntialiasStep> {
 public:
   explicit AntialiasStep(const Parameters& p)
       : iterations_(p.getInt("iterations")), rms_(p.getDouble("max_rms")), preserve_(p.getBool("preserve_volume")) {}
   std::string name() const override { return "antialias"; }
   bool accepts(ImageKind k) const override { return k == ImageKind::Binary; }
   ImageKind produces(ImageKind) const override { return ImageKind::LevelSet; }
-  void apply(SubjectState& s) const override {
-    const double target = double(countForeground<3>(s.image.GetPointer())) * voxelVolume(s.image.GetPointer());
-    s.image = antialias<3>(s.image.GetPointer(), iterations_, rms_);
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
+    typename FloatImage<D>::Pointer& image = s.imageOf<D>();
+    const double target = double(countForeground<D>(image.GetPointer())) * voxelVolume<D>(image.GetPointer());
+    image = antialias<D>(image.GetPointer(), iterations_, rms_);
     s.kind = ImageKind::LevelSet;
     // the level set is in voxel units: h = 1
-    if (preserve_ && !shiftToVolume<3>(s.image.GetPointer(), target, 1.0))
+    if (preserve_ && !shiftToVolume<D>(image.GetPointer(), target, 1.0))
       s.warnings.push_back("antialias: the binary's volume could not be restored; left unshifted");
   }
 
@@ -215,15 +223,16 @@ const ParameterTable& distanceTable() {
   return t;
 }
 namespace {
-class DistanceStep : public Step {
+class DistanceStep : public StepIn2DAnd3D<DistanceStep> {
 public:
   explicit DistanceStep(const Parameters& p) : isovalue_(p.getDouble("isovalue")) {}
   std::string name() const override { return "distance"; }
   bool accepts(ImageKind k) const override { return k == ImageKind::Binary || k == ImageKind::LevelSet; }
   ImageKind produces(ImageKind) const override { return ImageKind::Distance; }
-  void apply(SubjectState& s) const override {
-    auto ls = insideLevelSet(s);
-    s.image = signedDistance<3>(ls.GetPointer(), s.kind == ImageKind::Binary ? 0.0 : isovalue_);
+  template <unsigned D>
+  void applyIn(SubjectState& s) const {
+    auto ls = insideLevelSet<D>(s);
+    s.imageOf<D>() = signedDistance<D>(ls.GetPointer(), s.kind == ImageKind::Binary ? 0.0 : isovalue_);
     s.kind = ImageKind::Distance;
   }
 

@@ -1,5 +1,6 @@
 #include "pssm/Groom/Pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -10,6 +11,7 @@
 #include "pssm/Common/Logger.h"
 #include "pssm/Common/Progress.h"
 #include "pssm/Common/Threads.h"
+#include "pssm/Groom/Outline.h"
 #include "pssm/Groom/StepCatalog.h"
 #include "pssm/IO/MeshIO.h"
 #include "pssm/IO/ParticleFile.h"
@@ -59,6 +61,12 @@ void Pipeline::check() const {
   }
 }
 
+unsigned cohortDimension(const std::vector<unsigned>& dimensions) {
+  const auto twos = std::count(dimensions.begin(), dimensions.end(), 2u);
+  const auto threes = std::count(dimensions.begin(), dimensions.end(), 3u);
+  return twos > threes ? 2u : 3u;
+}
+
 std::string subjectName(const std::string& path) {
   std::string n = fs::path(path).filename().string();
   for (const char* ext : {".nii.gz", ".nrrd", ".nhdr", ".nii", ".mha", ".mhd"}) {
@@ -103,6 +111,30 @@ std::string describe(const std::string& name, const std::string& input, const st
         "; nothing was written (--keep-going grooms the others)" + msg;
   if (allRuntime) throw NumericalError(msg);
   throw InvalidArgument(msg);
+}
+
+/// Volume (area), bounding box and grid of the groomed image, into the report's fields.
+template <unsigned D>
+void describeGroomed(SubjectState& s, SubjectResult& r) {
+  const FloatImage<D>* image = s.imageOf<D>().GetPointer();
+  auto ls = insideLevelSet<D>(s);
+  if (s.kind == ImageKind::Binary) {
+    r.outputVolume = double(countForeground<D>(image));
+    for (unsigned d = 0; d < D; ++d) r.outputVolume *= image->GetSpacing()[d];
+  } else {
+    r.outputVolume = interiorVolume<D>(ls.GetPointer());
+  }
+  PhysVec<D> lo{}, hi{};
+  if (boundingBoxBelow<D>(ls.GetPointer(), 0.0f, lo, hi)) {
+    std::copy(lo.begin(), lo.end(), r.bboxLo.begin());
+    std::copy(hi.begin(), hi.end(), r.bboxHi.begin());
+  } else {
+    s.warnings.push_back("the groomed shape is empty");
+  }
+  const ImageGrid<D> g = gridOf<D>(image);
+  std::copy(g.spacing.begin(), g.spacing.end(), r.spacing.begin());
+  std::copy(g.origin.begin(), g.origin.end(), r.origin.begin());
+  std::copy(g.size.begin(), g.size.end(), r.size.begin());
 }
 
 void removeAll(const std::vector<std::vector<PendingFile>>& pending) {
@@ -163,12 +195,31 @@ GroomResult Pipeline::run(const GroomJob& job) {
     if (any && !job.keepGoing) throwFailures(failures, names, job.inputs, when);
   };
 
-  // Header check: every subject is a readable 3D image.
+  // Header check: every subject is a readable image of the cohort's dimension (the more common one),
+  // and every step can run in that dimension.
+  std::vector<unsigned> dims(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     try {
-      const ImageInfo info = readImageInfo(job.inputs[i]);
-      if (info.dimension != 3)
-        throw InvalidArgument("image is " + std::to_string(info.dimension) + "D but this cohort is groomed in 3D");
+      dims[i] = readImageInfo(job.inputs[i]).dimension;
+    } catch (const std::exception& e) {
+      fail(i, e);
+    }
+  }
+  const unsigned dim = cohortDimension(dims);
+  std::string refusal;
+  for (std::size_t k = 0; k < steps_.size() && refusal.empty(); ++k) {
+    const std::string why = steps_[k]->refuses(dim);
+    if (!why.empty())
+      refusal = "groom step " + std::to_string(k + 1) + " '" + steps_[k]->name() + "' cannot run on this " +
+                std::to_string(dim) + "D image: " + why;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!alive(i)) continue;
+    try {
+      if (dims[i] != dim)
+        throw InvalidArgument("image is " + std::to_string(dims[i]) + "D but this cohort is groomed in " +
+                              std::to_string(dim) + "D");
+      if (!refusal.empty()) throw InvalidArgument(refusal);
     } catch (const std::exception& e) {
       fail(i, e);
     }
@@ -181,7 +232,9 @@ GroomResult Pipeline::run(const GroomJob& job) {
     SubjectState s;
     s.index = i;
     s.name = names[i];
-    s.image = readImage<3>(job.inputs[i]);
+    s.dimension = dim;
+    if (dim == 2) s.image2 = readImage<2>(job.inputs[i]);
+    else s.image = readImage<3>(job.inputs[i]);
     for (std::size_t k = 0; k < upto; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       steps_[k]->apply(s);
@@ -253,33 +306,25 @@ GroomResult Pipeline::run(const GroomJob& job) {
           pending[i].push_back({temporarySibling(final), final});
           return pending[i].back().tmp;
         };
-        writeImage<3>(stage(r.output), s.image.GetPointer());
+        if (dim == 2) writeImage<2>(stage(r.output), s.image2.GetPointer());
+        else writeImage<3>(stage(r.output), s.image.GetPointer());
         if (!r.transformPath.empty()) writeTransformText(stage(r.transformPath), s.toOriginal);
         if (s.hasMesh) {
           r.meshPath = companionPath(r.output, s.meshExtension);
           writeMesh(stage(r.meshPath), s.mesh);
         }
+        if (s.hasOutline) {
+          r.meshPath = companionPath(r.output, s.meshExtension);
+          writeOutline(stage(r.meshPath), s.outline);
+        }
         if (s.hasAlignment) {
           r.alignmentPath = companionPath(r.output, ".alignment.txt");
           writeTransformText(stage(r.alignmentPath), s.alignment);
         }
-        auto ls = insideLevelSet(s);
         r.inputVolume = s.inputVolume;
-        r.outputVolume = s.kind == ImageKind::Binary
-                             ? double(countForeground<3>(s.image.GetPointer())) * s.image->GetSpacing()[0] *
-                                   s.image->GetSpacing()[1] * s.image->GetSpacing()[2]
-                             : interiorVolume<3>(ls.GetPointer());
-        PhysVec<3> lo{}, hi{};
-        if (boundingBoxBelow<3>(ls.GetPointer(), 0.0f, lo, hi)) {
-          r.bboxLo = lo;
-          r.bboxHi = hi;
-        } else {
-          s.warnings.push_back("the groomed shape is empty");
-        }
-        const ImageGrid<3> g = gridOf<3>(s.image.GetPointer());
-        r.spacing = g.spacing;
-        r.origin = g.origin;
-        r.size = g.size;
+        r.dimension = dim;
+        if (dim == 2) describeGroomed<2>(s, r);
+        else describeGroomed<3>(s, r);
         r.toOriginal = s.toOriginal;
         r.warnings = s.warnings;
         r.ok = true;

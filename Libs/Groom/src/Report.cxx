@@ -26,11 +26,16 @@ void writeGroomReport(const std::string& path, const GroomResult& result) {
     }
     o << "ok," << formatDouble(r.inputVolume) << "," << formatDouble(r.outputVolume) << ","
       << (r.inputVolume > 0 ? formatDouble(r.outputVolume / r.inputVolume) : std::string()) << ",";
-    for (double v : r.spacing) o << formatDouble(v) << ",";
-    for (auto v : r.size) o << v << ",";
-    for (double v : r.origin) o << formatDouble(v) << ",";
-    for (double v : r.bboxLo) o << formatDouble(v) << ",";
-    for (double v : r.bboxHi) o << formatDouble(v) << ",";
+    // 2D subjects leave the z fields empty
+    auto fields = [&](const auto& values, auto format) {
+      for (unsigned d = 0; d < 3; ++d) o << (d < r.dimension ? format(values[d]) : std::string()) << ",";
+    };
+    auto number = [](double v) { return formatDouble(v); };
+    fields(r.spacing, number);
+    fields(r.size, [](std::size_t v) { return std::to_string(v); });
+    fields(r.origin, number);
+    fields(r.bboxLo, number);
+    fields(r.bboxHi, number);
     std::string t;
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) t += (t.empty() ? "" : " ") + formatDouble17(r.toOriginal(i, j));

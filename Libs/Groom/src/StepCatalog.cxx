@@ -19,20 +19,13 @@ const char* kindName(ImageKind k) {
 
 bool insideIsBelow(ImageKind kind) { return kind != ImageKind::Binary && kind != ImageKind::Raw; }
 
-FloatImage3::Pointer insideLevelSet(const SubjectState& s) {
-  if (s.kind == ImageKind::Binary) return binaryToLevelSet<3>(s.image.GetPointer());
-  return s.image;
+template <unsigned D>
+typename FloatImage<D>::Pointer insideLevelSet(const SubjectState& s) {
+  if (s.kind == ImageKind::Binary) return binaryToLevelSet<D>(s.imageOf<D>().GetPointer());
+  return s.imageOf<D>();
 }
-
-double voxelVolume(const FloatImage3* image) {
-  const auto sp = image->GetSpacing();
-  return sp[0] * sp[1] * sp[2];
-}
-
-double minSpacing(const FloatImage3* image) {
-  const auto sp = image->GetSpacing();
-  return std::min({double(sp[0]), double(sp[1]), double(sp[2])});
-}
+template FloatImage2::Pointer insideLevelSet<2>(const SubjectState&);
+template FloatImage3::Pointer insideLevelSet<3>(const SubjectState&);
 
 Matrix4 translation(double x, double y, double z) {
   Matrix4 T = Matrix4::Identity();

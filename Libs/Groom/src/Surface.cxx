@@ -20,6 +20,7 @@
 
 #include <cmath>
 
+#include "PolyDataFilters.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/IO/VtkMesh.h"
 
@@ -69,10 +70,9 @@ TriangleMesh extractSurface(const FloatImage3* image, double isovalue) {
   return m;
 }
 
-TriangleMesh smoothSurface(const TriangleMesh& mesh, int iterations, double passband) {
-  if (iterations <= 0) return mesh;
+vtkSmartPointer<vtkPolyData> windowedSincSmoothing(vtkPolyData* input, int iterations, double passband) {
   vtkNew<vtkWindowedSincPolyDataFilter> f;
-  f->SetInputData(toVtkPolyData(mesh));
+  f->SetInputData(input);
   f->SetNumberOfIterations(iterations);
   f->SetPassBand(passband);
   f->NormalizeCoordinatesOn();
@@ -80,7 +80,13 @@ TriangleMesh smoothSurface(const TriangleMesh& mesh, int iterations, double pass
   f->FeatureEdgeSmoothingOff();
   f->NonManifoldSmoothingOn();
   f->Update();
-  return fromVtkPolyData(f->GetOutput(), /*withPointData=*/false);
+  vtkSmartPointer<vtkPolyData> out = f->GetOutput();
+  return out;
+}
+
+TriangleMesh smoothSurface(const TriangleMesh& mesh, int iterations, double passband) {
+  if (iterations <= 0) return mesh;
+  return fromVtkPolyData(windowedSincSmoothing(toVtkPolyData(mesh), iterations, passband), /*withPointData=*/false);
 }
 
 TriangleMesh decimateSurface(const TriangleMesh& mesh, int targetVertices) {

@@ -123,6 +123,29 @@ static vtkSmartPointer<vtkPolyData> readWith(const std::string& path) {
   return out;
 }
 
+vtkSmartPointer<vtkPolyData> readVtkPolyData(const std::string& path) {
+  const std::string ext = lowerExt(path);
+  vtkSmartPointer<vtkPolyData> pd;
+  if (ext == ".vtk") {
+    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    if (!r->IsFilePolyData()) throw IOError(path + ": not a legacy VTK polydata file");
+    r->Update();
+    pd = r->GetOutput();
+  } else if (ext == ".vtp") {
+    pd = readWith<vtkXMLPolyDataReader>(path);
+  } else if (ext == ".ply") {
+    pd = readWith<vtkPLYReader>(path);
+  } else if (ext == ".stl") {
+    pd = readWith<vtkSTLReader>(path);
+  } else if (ext == ".obj") {
+    pd = readWith<vtkOBJReader>(path);
+  } else {
+    throw IOError(path + ": unknown mesh format '" + ext + "' (supported: .vtk .vtp .ply .stl .obj .off)");
+  }
+  return pd;
+}
+
 TriangleMesh readMesh(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw IOError(path + ": mesh file does not exist");
@@ -131,24 +154,7 @@ TriangleMesh readMesh(const std::string& path) {
   if (ext == ".off") {
     m = readOff(path);
   } else {
-    vtkSmartPointer<vtkPolyData> pd;
-    if (ext == ".vtk") {
-      auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-      r->SetFileName(path.c_str());
-      if (!r->IsFilePolyData()) throw IOError(path + ": not a legacy VTK polydata file");
-      r->Update();
-      pd = r->GetOutput();
-    } else if (ext == ".vtp") {
-      pd = readWith<vtkXMLPolyDataReader>(path);
-    } else if (ext == ".ply") {
-      pd = readWith<vtkPLYReader>(path);
-    } else if (ext == ".stl") {
-      pd = readWith<vtkSTLReader>(path);
-    } else if (ext == ".obj") {
-      pd = readWith<vtkOBJReader>(path);
-    } else {
-      throw IOError(path + ": unknown mesh format '" + ext + "' (supported: .vtk .vtp .ply .stl .obj .off)");
-    }
+    vtkSmartPointer<vtkPolyData> pd = readVtkPolyData(path);
     if (!pd || pd->GetNumberOfPoints() == 0) throw IOError(path + ": cannot read mesh (no points)");
     m = fromVtkPolyData(pd);
   }
@@ -163,7 +169,11 @@ void writeMesh(const std::string& path, const TriangleMesh& mesh) {
     writeFileAtomically(path, [&](std::ostream& o) { writeOff(o, mesh); });
     return;
   }
-  auto pd = toVtkPolyData(mesh);
+  writeVtkPolyData(path, toVtkPolyData(mesh));
+}
+
+void writeVtkPolyData(const std::string& path, vtkPolyData* pd) {
+  const std::string ext = lowerExt(path);
   writeViaTemporary(path, [&](const std::string& tmp) {
     int ok = 0;
     if (ext == ".vtk") {

@@ -134,19 +134,20 @@ typename FloatImage<D>::Pointer resample(const FloatImage<D>* image, const Image
   return resampleWith<D>(image, grid, interp, extrapolateNearest, outsideValue, identity.GetPointer());
 }
 
-typename FloatImage<3>::Pointer resampleAffine(const FloatImage<3>* image, const ImageGrid<3>& grid,
+template <unsigned D>
+typename FloatImage<D>::Pointer resampleAffine(const FloatImage<D>* image, const ImageGrid<D>& grid,
                                                const std::array<double, 16>& outputToInput, bool extrapolateNearest,
                                                float outsideValue) {
-  auto t = itk::AffineTransform<double, 3>::New();
-  itk::AffineTransform<double, 3>::MatrixType m;
-  itk::AffineTransform<double, 3>::OutputVectorType off;
-  for (unsigned r = 0; r < 3; ++r) {
-    for (unsigned c = 0; c < 3; ++c) m(r, c) = outputToInput[r * 4 + c];
+  auto t = itk::AffineTransform<double, D>::New();
+  typename itk::AffineTransform<double, D>::MatrixType m;
+  typename itk::AffineTransform<double, D>::OutputVectorType off;
+  for (unsigned r = 0; r < D; ++r) {
+    for (unsigned c = 0; c < D; ++c) m(r, c) = outputToInput[r * 4 + c];
     off[r] = outputToInput[r * 4 + 3];
   }
   t->SetMatrix(m);
   t->SetOffset(off);
-  return resampleWith<3>(image, grid, Interpolation::Linear, extrapolateNearest, outsideValue, t.GetPointer());
+  return resampleWith<D>(image, grid, Interpolation::Linear, extrapolateNearest, outsideValue, t.GetPointer());
 }
 
 template <unsigned D>
@@ -257,7 +258,9 @@ bool centerOfMassBelow(const FloatImage<D>* image, float level, Vec<D>& com) {
   template FloatImage<D>::Pointer padImage<D>(const FloatImage<D>*, unsigned, bool);                          \
   template FloatImage<D>::Pointer reflectAboutOrigin<D>(const FloatImage<D>*, unsigned);                      \
   template bool boundingBoxBelow<D>(const FloatImage<D>*, float, Vec<D>&, Vec<D>&);                           \
-  template bool centerOfMassBelow<D>(const FloatImage<D>*, float, Vec<D>&);
+  template bool centerOfMassBelow<D>(const FloatImage<D>*, float, Vec<D>&);                                   \
+  template FloatImage<D>::Pointer resampleAffine<D>(const FloatImage<D>*, const ImageGrid<D>&,                  \
+                                                    const std::array<double, 16>&, bool, float);
 PSSM_INSTANTIATE_GEOMETRY(2)
 PSSM_INSTANTIATE_GEOMETRY(3)
 

@@ -24,6 +24,7 @@ struct GroomJob {
 
 struct SubjectResult {
   std::string name, input, output, transformPath, meshPath, alignmentPath;
+  unsigned dimension = 3;  ///< 2D cohorts fill the first two entries of spacing, origin, bbox and size
   bool ok = false;
   std::string error;
   int errorCode = 0;
@@ -58,6 +59,9 @@ private:
   std::vector<std::unique_ptr<Step>> steps_;
 };
 
+/// Dimension a cohort is groomed in, from the dimensions of its images: the more common one, 3 on
+/// a tie (the images of the other dimension are then reported as the odd ones).
+unsigned cohortDimension(const std::vector<unsigned>& dimensions);
 /// Subject name of an input path: the file name without its image extension.
 std::string subjectName(const std::string& path);
 /// `output` without its image extension, plus `suffix` (".transform.txt", ".vtk", ...).

@@ -89,9 +89,11 @@ bool centerOfMassBelow(const FloatImage<D>* image, float level, PhysVec<D>& com)
 namespace pssm {
 
 /// Resample onto `grid` through an affine map: output voxel at physical x takes the input's value at
-/// A x + t, `outputToInput` = [A t; 0 1] row-major 4x4 (3D only). Linear interpolation; outside points
-/// take the nearest voxel's value when `extrapolateNearest`, else `outsideValue`.
-typename FloatImage<3>::Pointer resampleAffine(const FloatImage<3>* image, const ImageGrid<3>& grid,
+/// A x + t, `outputToInput` = [A t; 0 1] row-major 4x4 (in 2D A is its upper-left 2x2 block and t the
+/// first two entries of its last column). Linear interpolation; outside points take the nearest
+/// voxel's value when `extrapolateNearest`, else `outsideValue`.
+template <unsigned D>
+typename FloatImage<D>::Pointer resampleAffine(const FloatImage<D>* image, const ImageGrid<D>& grid,
                                                const std::array<double, 16>& outputToInput, bool extrapolateNearest,
                                                float outsideValue = 0.0f);
 

@@ -99,13 +99,24 @@ TEST(GroomOutline, WrittenPolylineIsClosedOrientedAndTwoPiRLong) {
     EXPECT_LT(std::abs(areaError), 0.01);
     EXPECT_LT(worst, 0.35);
   }
-  // smoothing keeps one closed loop near the circle
-  Pipeline s = pipeline({{"antialias", {}}, {"distance", {}}, {"surface", {{"smoothing_iterations", "20"}, {"format", "vtp"}}}});
-  const auto smoothed = s.run(job);
-  ASSERT_EQ(smoothed.failed(), 0u) << smoothed.subjects[0].error;
-  const Outline o = groom::readOutline(smoothed.subjects[0].meshPath);
-  ASSERT_EQ(o.loops.size(), 1u);
-  EXPECT_NEAR(groom::outlineLength(o) / (2 * M_PI * r), 1.0, 0.01);
+  // smoothing: the staircase outline of the binary's distance transform gets shorter (closer to
+  // 2 pi r), every point moves (none is held as a line end), and the loop stays closed
+  auto outlineOf = [&](const std::string& iterations) {
+    Pipeline p = pipeline({{"distance", {}}, {"surface", {{"smoothing_iterations", iterations}, {"format", "vtp"}}}});
+    const auto result = p.run(job);
+    EXPECT_EQ(result.failed(), 0u) << result.subjects[0].error;
+    return groom::readOutline(result.subjects[0].meshPath);
+  };
+  const Outline rough = outlineOf("0"), smooth = outlineOf("20");
+  ASSERT_EQ(smooth.loops.size(), 1u);
+  ASSERT_EQ(smooth.numPoints(), rough.numPoints());
+  const double roughError = groom::outlineLength(rough) / (2 * M_PI * r) - 1;
+  const double smoothError = groom::outlineLength(smooth) / (2 * M_PI * r) - 1;
+  const double leastMove = (smooth.V - rough.V).rowwise().norm().minCoeff();
+  std::cout << "binary outline length error " << roughError << ", smoothed (20 iterations) " << smoothError
+            << "; smallest point move " << leastMove << " px\n";
+  EXPECT_LT(std::abs(smoothError), std::abs(roughError) - 0.001);
+  EXPECT_GT(leastMove, 0.001);
 }
 
 TEST(Groom2D, DiscThroughTheStandardStepsMatchesTheAnalyticCircle) {

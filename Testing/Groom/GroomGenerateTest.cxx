@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "GroomTestSupport.h"
+#include "pssm/Groom/Outline.h"
+#include "pssm/IO/ParticleFile.h"
 #include "pssm/Common/Logger.h"
 #include "pssm/Groom/GroomConfig.h"
 #include "pssm/IO/MeshIO.h"
@@ -68,4 +70,39 @@ TEST(GroomGenerate, TwoSlotCoffeeBeansStayOnePieceWithAutoBlur) {
   std::istringstream lines(log.text());
   for (std::string line; std::getline(lines, line);)
     if (line.find("blur auto sigma") != std::string::npos) std::cout << line << "\n";
+}
+
+TEST(GroomGenerate, BoxBump2DContoursEndToEnd) {
+  TempDir dir("gen-boxbump2d");
+  generate(dir, std::string(PSSM_SOURCE_DIR) + "/Testing/Generate/data/dissertation/box_bump_2d.xml", "--count 4");
+  const auto result = groomFolder(dir, "<isolate/><fill_holes/><center/><crop><pad>5</pad></crop><antialias/>"
+                                       "<distance/><align/><blur><sigma>auto</sigma></blur><surface/>");
+  ASSERT_EQ(result.subjects.size(), 4u);
+  ASSERT_EQ(result.failed(), 0u) << result.subjects[0].error;
+  std::vector<double> errors;
+  for (const auto& r : result.subjects) {
+    EXPECT_EQ(r.dimension, 2u);
+    EXPECT_NEAR(r.outputVolume / r.inputVolume, 1.0, 0.02) << r.name;
+    const groom::Outline o = groom::readOutline(r.meshPath);
+    EXPECT_EQ(o.loops.size(), 1u) << r.name;
+    EXPECT_GT(groom::enclosedArea(o), 0) << r.name;
+    // the generator's ground-truth contour points, mapped into groomed space, lie on the zero level set
+    auto dt = readImage<2>(r.output);
+    const double h = dt->GetSpacing()[0];
+    const Matrix4 back = r.toOriginal.inverse();
+    const PointMatrix truth = readParticles(dir.file("cohort/" + r.name + ".particles"), 2);
+    for (Eigen::Index i = 0; i < truth.rows(); ++i) {
+      const Eigen::Vector4d q = back * Eigen::Vector4d(truth(i, 0), truth(i, 1), 0, 1);
+      errors.push_back(std::abs(interpolateAt<2>(dt.GetPointer(), q.data())) / h);
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  double mean = 0;
+  for (double e : errors) mean += e / double(errors.size());
+  const double p90 = errors[errors.size() * 9 / 10], worst = errors.back();
+  std::cout << "box_bump_2d: |DT| at the ground-truth contour points: mean " << mean << ", 90th percentile " << p90
+            << ", max " << worst << " pixels over " << errors.size() << " points\n";
+  EXPECT_LT(mean, 0.2);
+  EXPECT_LT(p90, 0.5);
+  EXPECT_LT(worst, 1.5);  // the box's right-angle corners, rounded by antialias and blur
 }

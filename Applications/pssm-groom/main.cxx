@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     setup.job.keepGoing = keepGoing;
     if (!report.empty()) setup.job.reportPath = report;
     if (t.validateOnly()) {
+      setup.pipeline.checkInputs(setup.job);
       std::cout << "steps:";
       for (const auto& n : setup.pipeline.stepNames()) std::cout << " " << n;
       std::cout << "\nsubjects: " << setup.job.inputs.size() << "\n";

@@ -170,8 +170,10 @@ TEST(GroomCli, Bad2DInputsExitTwoAndNameTheFile) {
   std::ofstream(dir.file("g.xml")) << "<groom>\n<inputs>c0.nrrd c1.nrrd</inputs>\n<output_dir>out</output_dir>\n<steps>\n"
                                       "<center/>\n<reflect><axis>Z</axis><subjects>c1</subjects></reflect>\n<distance/>\n"
                                       "</steps>\n</groom>\n";
-  expectError(groomCli(dir, "-q g.xml"), "subject c0 (" + dir.file("c0.nrrd") +
-                                             "): groom step 3 'reflect' cannot run on this 2D image: axis Z has no "
-                                             "meaning in a 2D image");
+  const std::string refusal = "subject c0 (" + dir.file("c0.nrrd") +
+                              "): groom step 3 'reflect' cannot run on this 2D image: axis Z has no meaning in a 2D "
+                              "image";
+  expectError(groomCli(dir, "-q g.xml"), refusal);
+  expectError(groomCli(dir, "--validate g.xml"), refusal);  // found by the dry run too
   EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
 }

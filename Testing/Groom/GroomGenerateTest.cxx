@@ -30,13 +30,15 @@ groom::GroomResult groomFolder(const TempDir& dir, const std::string& steps) {
   groom::GroomSetup s = groom::loadNativeGroom(dir.file("groom.xml"));
   return s.pipeline.run(s.job);
 }
+/// The README's pipeline: every step but resample and reflect.
+const char* const kFullSteps = "<isolate/><fill_holes/><center/><crop><pad>5</pad></crop><antialias/><distance/><align/>"
+                               "<blur><sigma>auto</sigma></blur><surface/>";
 }  // namespace
 
 TEST(GroomGenerate, DefaultEllipsoidCohortEndToEnd) {
   TempDir dir("gen-ellipsoids");
   generate(dir, std::string(PSSM_SOURCE_DIR) + "/Examples/default/generate.xml", "");
-  const auto result = groomFolder(dir, "<isolate/><fill_holes/><center/><crop><pad>5</pad></crop><antialias/>"
-                                       "<distance/><align/><blur><sigma>auto</sigma></blur><surface/>");
+  const auto result = groomFolder(dir, kFullSteps);
   ASSERT_EQ(result.subjects.size(), 12u);
   ASSERT_EQ(result.failed(), 0u);
   ImageGrid<3> first;
@@ -75,8 +77,7 @@ TEST(GroomGenerate, TwoSlotCoffeeBeansStayOnePieceWithAutoBlur) {
 TEST(GroomGenerate, BoxBump2DContoursEndToEnd) {
   TempDir dir("gen-boxbump2d");
   generate(dir, std::string(PSSM_SOURCE_DIR) + "/Testing/Generate/data/dissertation/box_bump_2d.xml", "--count 4");
-  const auto result = groomFolder(dir, "<isolate/><fill_holes/><center/><crop><pad>5</pad></crop><antialias/>"
-                                       "<distance/><align/><blur><sigma>auto</sigma></blur><surface/>");
+  const auto result = groomFolder(dir, kFullSteps);
   ASSERT_EQ(result.subjects.size(), 4u);
   ASSERT_EQ(result.failed(), 0u) << result.subjects[0].error;
   std::vector<double> errors;

@@ -137,6 +137,17 @@ void describeGroomed(SubjectState& s, SubjectResult& r) {
   std::copy(g.size.begin(), g.size.end(), r.size.begin());
 }
 
+/// Subject names of the inputs; a repeated name gets "#<position>".
+std::vector<std::string> subjectNames(const std::vector<std::string>& inputs) {
+  std::vector<std::string> names(inputs.size());
+  std::map<std::string, int> seen;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    names[i] = subjectName(inputs[i]);
+    if (seen[names[i]]++) names[i] += "#" + std::to_string(i + 1);
+  }
+  return names;
+}
+
 void removeAll(const std::vector<std::vector<PendingFile>>& pending) {
   for (const auto& list : pending)
     for (const auto& f : list) {
@@ -145,6 +156,59 @@ void removeAll(const std::vector<std::vector<PendingFile>>& pending) {
     }
 }
 }  // namespace
+
+unsigned Pipeline::checkHeaders(const GroomJob& job, std::vector<std::pair<std::string, int>>& failures) const {
+  // Every subject is a readable image of the cohort's dimension (the more common one), and every
+  // step can run in that dimension.
+  const std::size_t n = job.inputs.size();
+  failures.resize(n);
+  auto fail = [&](std::size_t i, const std::exception& e) { failures[i] = {e.what(), exitCodeFor(e)}; };
+  std::vector<unsigned> dims(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      dims[i] = readImageInfo(job.inputs[i]).dimension;
+    } catch (const std::exception& e) {
+      fail(i, e);
+    }
+  }
+  const unsigned dim = cohortDimension(dims);
+  std::string refusal;
+  for (std::size_t k = 0; k < steps_.size() && refusal.empty(); ++k) {
+    const std::string why = steps_[k]->refuses(dim);
+    if (!why.empty())
+      refusal = "groom step " + std::to_string(k + 1) + " '" + steps_[k]->name() + "' cannot run on this " +
+                std::to_string(dim) + "D image: " + why;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!failures[i].first.empty()) continue;
+    try {
+      if (dims[i] != dim)
+        throw InvalidArgument("image is " + std::to_string(dims[i]) + "D but this cohort is groomed in " +
+                              std::to_string(dim) + "D");
+      if (!refusal.empty()) throw InvalidArgument(refusal);
+    } catch (const std::exception& e) {
+      fail(i, e);
+    }
+  }
+  return dim;
+}
+
+void Pipeline::checkInputs(const GroomJob& job) const {
+  check();
+  std::vector<std::pair<std::string, int>> failures;
+  checkHeaders(job, failures);
+  const std::vector<std::string> names = subjectNames(job.inputs);
+  std::string msg;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < failures.size(); ++i)
+    if (!failures[i].first.empty()) {
+      ++count;
+      msg += "\n" + describe(names[i], job.inputs[i], failures[i].first);
+    }
+  if (count)
+    throw InvalidArgument("groom cannot run on " + std::to_string(count) + " of " + std::to_string(failures.size()) +
+                          " subjects" + msg);
+}
 
 GroomResult Pipeline::run(const GroomJob& job) {
   check();
@@ -156,11 +220,8 @@ GroomResult Pipeline::run(const GroomJob& job) {
 
   GroomResult result;
   result.subjects.resize(n);
-  std::vector<std::string> names(n);
-  std::map<std::string, int> seen;
+  const std::vector<std::string> names = subjectNames(job.inputs);
   for (std::size_t i = 0; i < n; ++i) {
-    names[i] = subjectName(job.inputs[i]);
-    if (seen[names[i]]++) names[i] += "#" + std::to_string(i + 1);
     auto& r = result.subjects[i];
     r.name = names[i];
     r.input = job.inputs[i];
@@ -195,35 +256,10 @@ GroomResult Pipeline::run(const GroomJob& job) {
     if (any && !job.keepGoing) throwFailures(failures, names, job.inputs, when);
   };
 
-  // Header check: every subject is a readable image of the cohort's dimension (the more common one),
-  // and every step can run in that dimension.
-  std::vector<unsigned> dims(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    try {
-      dims[i] = readImageInfo(job.inputs[i]).dimension;
-    } catch (const std::exception& e) {
-      fail(i, e);
-    }
-  }
-  const unsigned dim = cohortDimension(dims);
-  std::string refusal;
-  for (std::size_t k = 0; k < steps_.size() && refusal.empty(); ++k) {
-    const std::string why = steps_[k]->refuses(dim);
-    if (!why.empty())
-      refusal = "groom step " + std::to_string(k + 1) + " '" + steps_[k]->name() + "' cannot run on this " +
-                std::to_string(dim) + "D image: " + why;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!alive(i)) continue;
-    try {
-      if (dims[i] != dim)
-        throw InvalidArgument("image is " + std::to_string(dims[i]) + "D but this cohort is groomed in " +
-                              std::to_string(dim) + "D");
-      if (!refusal.empty()) throw InvalidArgument(refusal);
-    } catch (const std::exception& e) {
-      fail(i, e);
-    }
-  }
+  std::vector<std::pair<std::string, int>> headerFailures;
+  const unsigned dim = checkHeaders(job, headerFailures);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!headerFailures[i].first.empty()) failures[i] = {headerFailures[i].first, headerFailures[i].second};
   stopIfFailed("while reading headers");
 
   const int threads = threadCount();

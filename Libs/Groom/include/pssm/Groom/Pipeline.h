@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pssm/Common/Types.h"
@@ -53,9 +54,16 @@ public:
   /// Check that every step accepts what its predecessor produces; throws InvalidArgument naming
   /// the step and its position.
   void check() const;
+  /// What run() checks before any work, without grooming: check(), every input's header is readable
+  /// and of the cohort's dimension, and every step can run in that dimension. Throws InvalidArgument
+  /// listing each failing subject as `subject NAME (path): message`.
+  void checkInputs(const GroomJob& job) const;
   GroomResult run(const GroomJob& job);
 
 private:
+  /// Fills failures[i] (message, exit code; empty message = fine) and returns the cohort's dimension.
+  unsigned checkHeaders(const GroomJob& job, std::vector<std::pair<std::string, int>>& failures) const;
+
   std::vector<std::unique_ptr<Step>> steps_;
 };
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pssm/Common/Types.h"
@@ -24,6 +25,7 @@ struct GroomJob {
 
 struct SubjectResult {
   std::string name, input, output, transformPath, meshPath, alignmentPath;
+  unsigned dimension = 3;  ///< 2D cohorts fill the first two entries of spacing, origin, bbox and size
   bool ok = false;
   std::string error;
   int errorCode = 0;
@@ -52,12 +54,22 @@ public:
   /// Check that every step accepts what its predecessor produces; throws InvalidArgument naming
   /// the step and its position.
   void check() const;
+  /// What run() checks before any work, without grooming: check(), every input's header is readable
+  /// and of the cohort's dimension, and every step can run in that dimension. Throws InvalidArgument
+  /// listing each failing subject as `subject NAME (path): message`.
+  void checkInputs(const GroomJob& job) const;
   GroomResult run(const GroomJob& job);
 
 private:
+  /// Fills failures[i] (message, exit code; empty message = fine) and returns the cohort's dimension.
+  unsigned checkHeaders(const GroomJob& job, std::vector<std::pair<std::string, int>>& failures) const;
+
   std::vector<std::unique_ptr<Step>> steps_;
 };
 
+/// Dimension a cohort is groomed in, from the dimensions of its images: the more common one, 3 on
+/// a tie (the images of the other dimension are then reported as the odd ones).
+unsigned cohortDimension(const std::vector<unsigned>& dimensions);
 /// Subject name of an input path: the file name without its image extension.
 std::string subjectName(const std::string& path);
 /// `output` without its image extension, plus `suffix` (".transform.txt", ".vtk", ...).

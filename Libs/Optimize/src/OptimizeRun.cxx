@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 
@@ -217,6 +218,9 @@ PhaseSettings Run<D>::phaseBase(const std::string& name, int iterations, double 
   p.procrustes.translation = s_.procrustesRotationTranslation;
   p.procrustes.minimumPoints = 10;
   p.curvatureStrength = s_.adaptivityMode == 1 ? 0.0 : rho;
+  p.kernelUnits = std::getenv("PSSM_KU") != nullptr;  // EXPERIMENT
+  p.driftFree = std::getenv("PSSM_NODRIFT") == nullptr;  // EXPERIMENT
+  p.featureScale = 1.0 / shapeSpaceUnit_;
   return p;
 }
 

@@ -1,5 +1,6 @@
 #include "pssm/Optimize/Optimizer.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "pssm/Common/Exceptions.h"
@@ -96,9 +97,31 @@ void Optimizer<D>::beforeIteration(const PhaseSettings& phase, int t, IterationR
     return;
   }
   features_.build(system_);
-  phase.correspondence->evaluate(features_.matrix(), rec.alpha > 0 ? rec.alpha : 1.0, eval_);
+  // Kernel units: shape space measured in the mean kernel width (sigma, in feature units), so the
+  // correspondence pull keeps the same strength relative to the sampling term at every density
+  // and scale. E(Y / u): gradient / u, curvature / u^2.
+  double u = 1.0;
+  if (phase.kernelUnits) {
+    double sum = 0;
+    long count = 0;
+    for (const auto& sd : state_.sigma)
+      for (double v : sd)
+        if (v > 0) sum += v, ++count;
+    if (count > 0) u = phase.featureScale * sum / double(count);
+    if (!(u > 0) || !std::isfinite(u)) u = 1.0;
+  }
+  rec.shapeSpaceUnit = u;
+  if (u != 1.0) {
+    scaled_ = features_.matrix() / u;
+    phase.correspondence->evaluate(scaled_, rec.alpha > 0 ? rec.alpha : 1.0, eval_);
+    eval_.gradient /= u;
+    eval_.curvature /= u * u;
+  } else {
+    phase.correspondence->evaluate(features_.matrix(), rec.alpha > 0 ? rec.alpha : 1.0, eval_);
+  }
   rec.correspondenceEnergy = eval_.energy;
   const int rowsPer = features_.rowsPerParticle();
+  if (phase.driftFree) removeCollectiveDrift(rowsPer);
 #pragma omp parallel for schedule(dynamic, 1)
   for (int dom = 0; dom < nd; ++dom) {
     const int s = system_.shapeOf(dom), d = system_.typeOf(dom), n = system_.numParticles(d);
@@ -112,6 +135,43 @@ void Optimizer<D>::beforeIteration(const PhaseSettings& phase, int t, IterationR
       const int r = features_.rowOf(system_, d, i);
       g[std::size_t(i)] = J.transpose() * eval_.gradient.col(s).segment(r, rowsPer);
       h[std::size_t(i)] = hs * (J.transpose() * J);
+    }
+  }
+}
+
+template <unsigned D>
+void Optimizer<D>::removeCollectiveDrift(int rowsPer) {
+  // Shape-space gradient blocks g_s of particle i (feature space) move shape s by
+  // J_s P_s J_s^T g_s (P_s: tangent projector), so the ensemble's mean move is
+  // sum_s A_s g_s, A_s = J_s P_s J_s^T. Subtracting c = (sum A_s)^+ sum A_s g_s from every g_s
+  // leaves only moves that change the particles relative to each other: the correspondence term
+  // can no longer slide particle i along the surface on every shape at once (out of a fingertip
+  // whose length varies, say) -- where the ensemble sits is left to the sampling term.
+  const int N = system_.numShapes();
+  for (int d = 0; d < system_.domainsPerShape(); ++d) {
+    const int n = system_.numParticles(d);
+#pragma omp parallel for schedule(dynamic, 16)
+    for (int i = 0; i < n; ++i) {
+      const int r = features_.rowOf(system_, d, i);
+      Matrix M = Matrix::Zero(rowsPer, rowsPer);
+      Vector b = Vector::Zero(rowsPer);
+      for (int sh = 0; sh < N; ++sh) {
+        const int dom = system_.domainIndex(sh, d);
+        if (system_.isDomainFixed(dom) || system_.isParticleFixed(dom, i)) continue;
+        const PointD<D> nrm = system_.domain(dom).normal(system_.localPosition(dom, i));
+        const Matrix& J = features_.jacobian(dom, i);
+        const Matrix JP = J * (MatrixD<D>::Identity() - nrm * nrm.transpose());
+        const Matrix A = JP * J.transpose();
+        M += A;
+        b += A * eval_.gradient.col(sh).segment(r, rowsPer);
+      }
+      Eigen::SelfAdjointEigenSolver<Matrix> eig(M);
+      const Vector& lam = eig.eigenvalues();
+      const double cut = 1e-9 * std::max(lam.cwiseAbs().maxCoeff(), 1e-300);
+      Vector coef = eig.eigenvectors().transpose() * b;
+      for (int k = 0; k < rowsPer; ++k) coef[k] = lam[k] > cut ? coef[k] / lam[k] : 0.0;
+      const Vector c = eig.eigenvectors() * coef;
+      for (int sh = 0; sh < N; ++sh) eval_.gradient.col(sh).segment(r, rowsPer) -= c;
     }
   }
 }
@@ -196,6 +256,8 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
         sigma = entropy.estimateSigma(x, nbs, sigma);
       }
       sig[std::size_t(i)] = sigma;
+      slot.sigmaSum += sigma;
+      ++slot.visited;
       const auto ev = entropy.evaluate(x, nbs, sigma);
       slot.energy += ev.energy;
       const Point gc = corrGradient_[std::size_t(dom)][std::size_t(i)];
@@ -297,22 +359,31 @@ int Optimizer<D>::run(const PhaseSettings& phase, const Observer& observer) {
     std::fill(slots.begin(), slots.end(), ShapeSlot{});
 #pragma omp parallel for schedule(dynamic, 1)
     for (int s = 0; s < N; ++s) sweepShape(s, phase, slots[std::size_t(s)]);
-    long moved = 0;
-    double stepSum = 0;
+    long moved = 0, visited = 0;
+    double stepSum = 0, sigmaSum = 0;
     for (const auto& sl : slots) {  // fixed-order reduction
       rec.samplingEnergy += sl.energy;
       stepSum += sl.stepSum;
+      sigmaSum += sl.sigmaSum;
+      visited += sl.visited;
       moved += sl.moved;
       rec.rejected += sl.rejected;
     }
     rec.meanStep = moved ? stepSum / double(moved) : 0.0;
+    const double meanSigma = visited ? sigmaSum / double(visited) : 0.0;
+    // mean move of every free particle (resting ones count 0) relative to the kernel width
+    const double relativeMove = meanSigma > 0 ? stepSum / double(visited) / meanSigma : 0.0;
     rec.totalEnergy = rec.samplingEnergy + phase.weight * rec.correspondenceEnergy;
     if (!std::isfinite(rec.totalEnergy)) throw NumericalError(phase.name + " iteration " + std::to_string(t) +
                                                               ": the energy is not finite");
     if (state_.havePreviousEnergy && phase.criterion > 0) {
       const double rel = std::abs(rec.totalEnergy - state_.previousEnergy) /
                          std::max(std::abs(state_.previousEnergy), 1e-300);
-      state_.saturation = rel < phase.criterion ? state_.saturation + 1 : 0;
+      // The sampling energy is scale-free (a spreading pair keeps E_i = -D/2), so an unchanged
+      // energy alone does not mean the particles rest: they must also move less than
+      // sqrt(criterion) kernel widths per iteration on average.
+      const bool still = relativeMove < std::sqrt(phase.criterion);
+      state_.saturation = rel < phase.criterion && still ? state_.saturation + 1 : 0;
     }
     state_.previousEnergy = rec.totalEnergy;
     state_.havePreviousEnergy = true;

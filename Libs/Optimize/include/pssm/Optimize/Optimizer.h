@@ -33,6 +33,13 @@ struct PhaseSettings {
   int procrustesInterval = 0;            ///< 0: never
   ProcrustesOptions procrustes;
   double curvatureStrength = 0;          ///< rho of the curvature scaling (0: off)
+  /// Measure the shape space in units of the mean kernel width sigma (times featureScale, the
+  /// feature's scale of local lengths), so that alpha and the pull are relative to the spacing.
+  bool kernelUnits = false;
+  /// Remove the ensemble's collective tangential drift from the correspondence gradient
+  /// (Optimizer::removeCollectiveDrift): the term then only changes particles relative to each other.
+  bool driftFree = true;
+  double featureScale = 1.0;
 };
 
 /// Everything the optimizer carries between iterations (checkpointed for --resume).
@@ -56,6 +63,7 @@ struct IterationRecord {
   double totalEnergy = 0;           ///< sampling + weight * correspondence
   double alpha = 0;                 ///< regularization used (0 when the term has none)
   double meanStep = 0;              ///< mean length of the accepted moves
+  double shapeSpaceUnit = 1;        ///< length unit of the shape space this iteration (kernel units)
   long rejected = 0;                ///< moves the domain refused (constraints, bounds, projection)
   bool converged = false;           ///< the early-stop criterion fired after this iteration
 };
@@ -102,11 +110,12 @@ public:
 
 private:
   struct ShapeSlot {
-    double energy = 0, stepSum = 0;
-    long moved = 0, rejected = 0;
+    double energy = 0, stepSum = 0, sigmaSum = 0;
+    long moved = 0, rejected = 0, visited = 0;
   };
   void ensureStateSizes();
   void beforeIteration(const PhaseSettings& phase, int t, IterationRecord& rec);
+  void removeCollectiveDrift(int rowsPer);
   void sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& slot);
   double maxRadius(int dom) const;
 
@@ -119,6 +128,7 @@ private:
   std::vector<std::vector<PointD<D>>> corrGradient_;
   std::vector<std::vector<MatrixD<D>>> corrModel_;  // h * J^T J
   ShapeSpaceEvaluation eval_;
+  Matrix scaled_;
 };
 
 extern template class Optimizer<2>;

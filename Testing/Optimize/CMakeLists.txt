@@ -3,6 +3,7 @@ if(NOT TARGET pssmOptimize)
 endif()
 pssm_add_gtest(NAME OptimizeUnitTests
   SOURCES SurfaceEntropyTest.cxx ShapeSpaceTermsTest.cxx OptimizeParametersTest.cxx ConsensusSplitTest.cxx
+          CoverageTest.cxx SurfaceAlignmentTest.cxx
   LIBS ParticleSSM::Optimize
   LABEL unit)
 
@@ -20,3 +21,4 @@ pssm_add_gtest(NAME OptimizeReferenceTests
   SOURCES ReferenceCasesTest.cxx CohortTest.cxx
   LIBS pssmOptimizeTestSupport
   LABEL slow)
+

@@ -22,3 +22,9 @@ pssm_add_gtest(NAME OptimizeReferenceTests
   LIBS pssmOptimizeTestSupport
   LABEL slow)
 
+# The reference optimizer's side-by-side anchor (Testing/data/anchor-ellipsoids, issue 9): its
+# params.xml unchanged, ~1-3 min per run.
+pssm_add_gtest(NAME OptimizeAnchorTests
+  SOURCES AnchorEllipsoidsTest.cxx
+  LIBS pssmOptimizeTestSupport ParticleSSM::Statistics
+  LABEL slow)

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <itkBinaryThresholdImageFilter.h>
@@ -12,6 +13,7 @@
 
 #include "pssm/IO/ImageIO.h"
 #include "pssm/IO/ParticleFile.h"
+#include "pssm/Optimize/OptimizeParameters.h"
 
 namespace fs = std::filesystem;
 
@@ -104,6 +106,24 @@ Vector pcaEigenvalues(const std::vector<std::string>& files, int dim) {
   const Matrix K = R.transpose() * R / double(shapes.size() - 1);
   Eigen::SelfAdjointEigenSolver<Matrix> eig(K);
   return eig.eigenvalues().reverse().cwiseMax(0.0);
+}
+
+std::vector<double> nearestNeighbourDistances(const PointMatrix& points) {
+  std::vector<double> out;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < points.rows(); ++j)
+      if (j != i) best = std::min(best, (points.row(i) - points.row(j)).norm());
+    out.push_back(best);
+  }
+  return out;
+}
+
+RunSummary runParameterFile(const std::string& xml) {
+  const Parameters p = parseParameterFile(xml, optimizeParameterTable());
+  RunOptions o;
+  o.showProgress = false;
+  return runOptimization(optimizeSettingsFrom(p), p, o);
 }
 
 std::string readFileBytes(const std::string& path) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pssm/Common/Types.h"
+#include "pssm/Optimize/OptimizeRun.h"
 #include "pssm/Particles/Geometry.h"
 
 namespace pssm::test {
@@ -28,6 +29,12 @@ std::vector<double> sampleImageLinear(const std::string& image, const PointMatri
 
 /// Eigenvalues (descending) of the covariance (1/(N-1)) of shape vectors (one file per shape).
 Vector pcaEigenvalues(const std::vector<std::string>& particleFiles, int dim = 3);
+
+/// Each point's distance to its nearest other point (brute force; rows of `points`).
+std::vector<double> nearestNeighbourDistances(const PointMatrix& points);
+
+/// Parse `xml` with the optimize table and run it (no progress output).
+RunSummary runParameterFile(const std::string& xml);
 
 std::string readFileBytes(const std::string& path);
 /// A fresh empty directory under the system temp folder.

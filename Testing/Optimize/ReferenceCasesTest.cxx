@@ -36,12 +36,7 @@ std::string prepare(const std::string& name, const std::string& xml, bool origin
   return dir + "/" + fs::path(xml).filename().string();
 }
 
-RunSummary run(const std::string& xml) {
-  const Parameters p = parseParameterFile(xml, optimizeParameterTable());
-  RunOptions o;
-  o.showProgress = false;
-  return runOptimization(optimizeSettingsFrom(p), p, o);
-}
+RunSummary run(const std::string& xml) { return runParameterFile(xml); }
 }  // namespace
 
 TEST(ReferenceCases, SphereXmlLargestEigenvalueBelow100AndOnTheZeroSet) {

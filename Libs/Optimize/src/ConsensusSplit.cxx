@@ -1,7 +1,9 @@
 #include "pssm/Optimize/ConsensusSplit.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "pssm/Common/Exceptions.h"
 
@@ -85,6 +87,64 @@ SplitReport consensusSplit(ParticleSystem<D>& system, int d, int count, std::uin
   return report;
 }
 
+template <unsigned D>
+SplitReport coverageSplit(ParticleSystem<D>& system, int d, int count, const std::vector<std::vector<PointD<D>>>& samples) {
+  const int n = system.numParticles(d), N = system.numShapes();
+  if (count < 1) throw InvalidArgument("split: cannot add " + std::to_string(count) + " particles");
+  if (int(samples.size()) != system.numDomains())
+    throw InvalidArgument("coverage split: " + std::to_string(samples.size()) + " sample sets for " +
+                          std::to_string(system.numDomains()) + " domains");
+  for (int s = 0; s < N; ++s)
+    if (samples[std::size_t(system.domainIndex(s, d))].empty())
+      throw InvalidArgument("coverage split: shape " + std::to_string(s) + " has no surface samples");
+  const int dom0 = system.domainIndex(0, d);
+  const auto& q0 = samples[std::size_t(dom0)];
+  // distance of every shape-0 sample to its nearest particle, updated as particles are added
+  std::vector<double> gap(q0.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t k = 0; k < q0.size(); ++k)
+    for (int i = 0; i < n; ++i) gap[k] = std::min(gap[k], (q0[k] - system.localPosition(dom0, i)).norm());
+  std::vector<PositionsD<D>> all(static_cast<std::size_t>(system.numDomains()));
+  for (int dom = 0; dom < system.numDomains(); ++dom) all[std::size_t(dom)] = system.localPositions(dom);
+  for (int s = 0; s < N; ++s) all[std::size_t(system.domainIndex(s, d))].conservativeResize(n + count, Eigen::NoChange);
+  std::vector<TransformD<D>> toWorld(static_cast<std::size_t>(N)), toLocal(static_cast<std::size_t>(N));
+  for (int s = 0; s < N; ++s) {
+    toWorld[std::size_t(s)] = system.localToWorld(s);
+    toLocal[std::size_t(s)] = toWorld[std::size_t(s)].inverse();
+  }
+  SplitReport report;
+  report.added = count;
+  for (int j = 0; j < count; ++j) {
+    const std::size_t far = std::size_t(std::max_element(gap.begin(), gap.end()) - gap.begin());
+    const PointD<D> p0 = q0[far];
+    const PointD<D> w = applyTransform<D>(toWorld[0], p0);
+    all[std::size_t(dom0)].row(n + j) = p0.transpose();
+    for (int s = 1; s < N; ++s) {
+      const int dom = system.domainIndex(s, d);
+      const PointD<D> target = applyTransform<D>(toLocal[std::size_t(s)], w);
+      const auto& q = samples[std::size_t(dom)];
+      std::size_t best = 0;
+      double bd = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        const double dd = (q[k] - target).squaredNorm();
+        if (dd < bd) bd = dd, best = k;
+      }
+      all[std::size_t(dom)].row(n + j) = q[best].transpose();
+    }
+    for (std::size_t k = 0; k < q0.size(); ++k) gap[k] = std::min(gap[k], (q0[k] - p0).norm());
+  }
+  std::vector<std::vector<bool>> fixedFlags(all.size());
+  for (int dom = 0; dom < system.numDomains(); ++dom)
+    for (int i = 0; i < system.numParticles(system.typeOf(dom)); ++i)
+      fixedFlags[std::size_t(dom)].push_back(system.isParticleFixed(dom, i));
+  system.setAllLocalPositions(all, /*project=*/false);  // samples lie on the surface
+  for (int dom = 0; dom < system.numDomains(); ++dom)
+    for (std::size_t i = 0; i < fixedFlags[std::size_t(dom)].size(); ++i)
+      if (fixedFlags[std::size_t(dom)][i]) system.setParticleFixed(dom, int(i), true);
+  return report;
+}
+
+template SplitReport coverageSplit<2>(ParticleSystem<2>&, int, int, const std::vector<std::vector<PointD<2>>>&);
+template SplitReport coverageSplit<3>(ParticleSystem<3>&, int, int, const std::vector<std::vector<PointD<3>>>&);
 template SplitReport consensusSplit<2>(ParticleSystem<2>&, int, int, std::uint64_t, double);
 template SplitReport consensusSplit<3>(ParticleSystem<3>&, int, int, std::uint64_t, double);
 

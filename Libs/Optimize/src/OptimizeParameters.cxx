@@ -74,6 +74,11 @@ void addScheduleTags(ParameterTable& t) {
   t.add("procrustes_interval", T::Int, "3", "Generalized Procrustes every this many iterations (0 = never).").atLeast(0);
   t.add("procrustes_scaling", T::Bool, "1", "Procrustes also removes scale (normalised to the geometric mean).");
   t.add("procrustes_rotation_translation", T::Bool, "1", "v6: Procrustes removes rotation and translation.");
+  t.add("split_placement", T::Int, "1",
+        "Where a split round puts its new particles. 0: next to its parent, in a direction shared by all shapes "
+        "(consensus split). 1: coverage split: each at the surface point of the first shape farthest from every "
+        "particle so far, and on the other shapes at the surface point nearest to its aligned image.")
+      .range(0, 1);
   t.add("initial_alignment", T::Bool, "1",
         "Before the first particle: align every shape's surface to the first shape's (ICP from the centroids and "
         "the principal axes) so that the first particle and the split directions fall on the same anatomy "
@@ -257,6 +262,7 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   s.procrustesScaling = p.getBool("procrustes_scaling");
   s.procrustesRotationTranslation = p.getBool("procrustes_rotation_translation");
   s.initialAlignment = p.getBool("initial_alignment");
+  s.splitPlacement = p.getInt("split_placement");
   s.relativeWeighting = p.getDouble("relative_weighting");
   s.initialRelativeWeighting = p.getDouble("initial_relative_weighting");
   s.startingRegularization = p.getDouble("starting_regularization");

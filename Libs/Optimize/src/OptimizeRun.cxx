@@ -1,8 +1,8 @@
 #include "pssm/Optimize/OptimizeRun.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 
@@ -51,6 +51,17 @@ private:
   void setup();
   void plan();
   void placeAlignedFirstParticles();
+  /// Surface samples of every domain for the coverage split (computed once).
+  const std::vector<std::vector<PointD<D>>>& splitSamples() {
+    if (splitSamples_.empty()) {
+      splitSamples_.resize(std::size_t(system_->numDomains()));
+#pragma omp parallel for schedule(dynamic, 1)
+      for (int dom = 0; dom < system_->numDomains(); ++dom)
+        splitSamples_[std::size_t(dom)] = system_->domain(dom).surfaceSamples(20000);
+    }
+    return splitSamples_;
+  }
+  std::vector<std::vector<PointD<D>>> splitSamples_;
   CheckpointData snapshot(int phaseIndex) const;
   void restore(const CheckpointData& c);
   std::string checkpointPath() const { return (fs::path(s_.outputDir) / "checkpoint.bin").string(); }
@@ -171,6 +182,14 @@ void Run<D>::placeAlignedFirstParticles() {
   for (int sh = 0; sh < N; ++sh) {
     system_->setProcrustesTransform(sh, al.toReference[std::size_t(sh)]);
     worst = std::max(worst, al.rms[std::size_t(sh)]);
+    {
+      const MatrixD<D> A = al.toReference[std::size_t(sh)].template topLeftCorner<int(D), int(D)>();
+      const double sc = std::pow(std::abs(A.determinant()), 1.0 / double(D));
+      const double c = std::clamp(D == 3 ? ((A / sc).trace() - 1.0) / 2.0 : (A / sc).trace() / 2.0, -1.0, 1.0);
+      log::debug(inputStem(s_.inputs[std::size_t(system_->domainIndex(sh, 0))]) + ": aligned by " +
+                  formatDouble(std::acos(c) * 180.0 / 3.14159265358979323846) + " degrees, scale " + formatDouble(sc) +
+                  ", RMS " + formatDouble(al.rms[std::size_t(sh)]));
+    }
     if (!al.converged[std::size_t(sh)])
       log::warning(s_.inputs[std::size_t(system_->domainIndex(sh, 0))] + ": initial surface alignment did not converge in " +
                    std::to_string(al.iterations[std::size_t(sh)]) + " iterations");
@@ -218,9 +237,6 @@ PhaseSettings Run<D>::phaseBase(const std::string& name, int iterations, double 
   p.procrustes.translation = s_.procrustesRotationTranslation;
   p.procrustes.minimumPoints = 10;
   p.curvatureStrength = s_.adaptivityMode == 1 ? 0.0 : rho;
-  p.kernelUnits = std::getenv("PSSM_KU") != nullptr;  // EXPERIMENT
-  p.driftFree = std::getenv("PSSM_NODRIFT") == nullptr;  // EXPERIMENT
-  p.featureScale = 1.0 / shapeSpaceUnit_;
   return p;
 }
 
@@ -370,7 +386,8 @@ RunSummary Run<D>::execute() {
         const int count = std::size_t(d) < ph.split.size() ? ph.split[std::size_t(d)] : 0;
         if (count <= 0) continue;
         const int n = system_->numParticles(d);
-        const SplitReport rep = consensusSplit<D>(*system_, d, count, s_.randomSeed);
+        const SplitReport rep = s_.splitPlacement == 1 ? coverageSplit<D>(*system_, d, count, splitSamples())
+                                                       : consensusSplit<D>(*system_, d, count, s_.randomSeed);
         if (rep.fallbacks > 0) log::info("split " + std::to_string(ph.splitRound) + ": " + std::to_string(rep.fallbacks) +
                                          " new particles needed a fallback placement");
         auto& st = optimizer_->state();

@@ -97,28 +97,7 @@ void Optimizer<D>::beforeIteration(const PhaseSettings& phase, int t, IterationR
     return;
   }
   features_.build(system_);
-  // Kernel units: shape space measured in the mean kernel width (sigma, in feature units), so the
-  // correspondence pull keeps the same strength relative to the sampling term at every density
-  // and scale. E(Y / u): gradient / u, curvature / u^2.
-  double u = 1.0;
-  if (phase.kernelUnits) {
-    double sum = 0;
-    long count = 0;
-    for (const auto& sd : state_.sigma)
-      for (double v : sd)
-        if (v > 0) sum += v, ++count;
-    if (count > 0) u = phase.featureScale * sum / double(count);
-    if (!(u > 0) || !std::isfinite(u)) u = 1.0;
-  }
-  rec.shapeSpaceUnit = u;
-  if (u != 1.0) {
-    scaled_ = features_.matrix() / u;
-    phase.correspondence->evaluate(scaled_, rec.alpha > 0 ? rec.alpha : 1.0, eval_);
-    eval_.gradient /= u;
-    eval_.curvature /= u * u;
-  } else {
-    phase.correspondence->evaluate(features_.matrix(), rec.alpha > 0 ? rec.alpha : 1.0, eval_);
-  }
+  phase.correspondence->evaluate(features_.matrix(), rec.alpha > 0 ? rec.alpha : 1.0, eval_);
   rec.correspondenceEnergy = eval_.energy;
   const int rowsPer = features_.rowsPerParticle();
   if (phase.driftFree) removeCollectiveDrift(rowsPer);

@@ -58,7 +58,9 @@ private:
         if (it != cells_.end()) f(it->second);
         return;
       }
-      for (long o = -r; o <= r; ++o) {
+      // on the last axis, a cell not yet on the shell must take o = -r or r: skip the interior
+      const long step = (a + 1 == D && !onShell && r > 0) ? 2 * r : 1;
+      for (long o = -r; o <= r; o += step) {
         k[a] = c[a] + o;
         rec(a + 1, onShell || o == -r || o == r);
       }

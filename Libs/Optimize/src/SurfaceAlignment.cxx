@@ -10,6 +10,8 @@
 namespace pssm {
 
 namespace {
+constexpr double kClearlyBetter = 0.5;  ///< a rotated start must halve the RMS
+
 template <unsigned D>
 struct Similarity {
   double s = 1;
@@ -162,7 +164,11 @@ SurfaceAlignmentResult<D> alignSurfaces(const std::vector<PositionsD<D>>& sample
       for (Eigen::Index i = 0; i < src.rows(); ++i) moved.row(i) = T(src.row(i).transpose()).transpose();
       const detail::PointGrid<D> movedGrid(moved, cellS * T.s, 4 * extent + 1e-12);
       const double score = 0.5 * (rmsTo<D>(moved, refGrid) + rmsTo<D>(ref, movedGrid));
-      if (score < best * (1 - 1e-9)) {
+      // the input pose (the first start) is kept unless a rotated start fits clearly better: a
+      // symmetric shape (an ellipsoid) fits equally well flipped, and a flip there would only
+      // exchange corresponding regions between shapes
+      const bool first = !std::isfinite(best);
+      if (first || score < kClearlyBetter * best) {
         best = score;
         TransformD<D> M = TransformD<D>::Identity();
         M.template topLeftCorner<int(D), int(D)>() = T.s * T.R;

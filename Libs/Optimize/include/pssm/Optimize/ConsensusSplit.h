@@ -8,6 +8,7 @@
 // mapped into each shape's local frame and made tangent there: the child goes to the same side
 // of its parent on every shape unless a shape's normal is more than 90° from the mean.
 #include <cstdint>
+#include <vector>
 
 #include "pssm/Particles/ParticleSystem.h"
 
@@ -20,6 +21,17 @@ namespace pssm {
 template <unsigned D>
 SplitReport consensusSplit(ParticleSystem<D>& system, int d, int count, std::uint64_t seed, double offsetFactor = 1.0);
 
+/// Coverage split (`split_placement` 1): `count` new particles for domain type d, appended, each
+/// at the surface sample of shape 0 farthest from every particle placed so far (greedy
+/// farthest-point insertion, so a round fills the largest holes first), and on every other shape
+/// at its surface sample nearest to that point's world image (localToWorld of both shapes).
+/// samples: per domain (system.domainIndex order), valid surface points in local coordinates.
+template <unsigned D>
+SplitReport coverageSplit(ParticleSystem<D>& system, int d, int count,
+                          const std::vector<std::vector<PointD<D>>>& samples);
+
+extern template SplitReport coverageSplit<2>(ParticleSystem<2>&, int, int, const std::vector<std::vector<PointD<2>>>&);
+extern template SplitReport coverageSplit<3>(ParticleSystem<3>&, int, int, const std::vector<std::vector<PointD<3>>>&);
 extern template SplitReport consensusSplit<2>(ParticleSystem<2>&, int, int, std::uint64_t, double);
 extern template SplitReport consensusSplit<3>(ParticleSystem<3>&, int, int, std::uint64_t, double);
 

@@ -29,17 +29,15 @@ struct PhaseSettings {
   std::shared_ptr<ShapeSpaceTerm> correspondence;  ///< null: sampling only
   double startRegularization = 1000, endRegularization = 1;  ///< alpha schedule (regularizationAt)
   int regularizationInterval = 1;
-  double criterion = 0;                  ///< early stop: relative energy change < this for > 10 iterations
+  /// early stop: relative energy change < criterion and mean move < sqrt(criterion) mean sigma,
+  /// both for more than 10 consecutive iterations
+  double criterion = 0;
   int procrustesInterval = 0;            ///< 0: never
   ProcrustesOptions procrustes;
   double curvatureStrength = 0;          ///< rho of the curvature scaling (0: off)
-  /// Measure the shape space in units of the mean kernel width sigma (times featureScale, the
-  /// feature's scale of local lengths), so that alpha and the pull are relative to the spacing.
-  bool kernelUnits = false;
   /// Remove the ensemble's collective tangential drift from the correspondence gradient
   /// (Optimizer::removeCollectiveDrift): the term then only changes particles relative to each other.
   bool driftFree = true;
-  double featureScale = 1.0;
 };
 
 /// Everything the optimizer carries between iterations (checkpointed for --resume).
@@ -63,7 +61,6 @@ struct IterationRecord {
   double totalEnergy = 0;           ///< sampling + weight * correspondence
   double alpha = 0;                 ///< regularization used (0 when the term has none)
   double meanStep = 0;              ///< mean length of the accepted moves
-  double shapeSpaceUnit = 1;        ///< length unit of the shape space this iteration (kernel units)
   long rejected = 0;                ///< moves the domain refused (constraints, bounds, projection)
   bool converged = false;           ///< the early-stop criterion fired after this iteration
 };
@@ -128,7 +125,6 @@ private:
   std::vector<std::vector<PointD<D>>> corrGradient_;
   std::vector<std::vector<MatrixD<D>>> corrModel_;  // h * J^T J
   ShapeSpaceEvaluation eval_;
-  Matrix scaled_;
 };
 
 extern template class Optimizer<2>;

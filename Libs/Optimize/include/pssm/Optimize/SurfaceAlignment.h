@@ -6,7 +6,8 @@
 // choices are never undone. From surface samples (SurfaceDomain::surfaceSamples) every shape is
 // aligned to shape 0 by ICP (nearest sample pairs, least-squares similarity or rigid fit), started
 // from the identity about the centroids and from every proper principal-axes match; the start
-// with the lowest symmetric RMS distance wins (ties: the earlier start, identity first).
+// with the lowest symmetric RMS distance wins, but the identity start (the input pose) is kept
+// unless a rotated start halves the RMS (near-symmetric shapes fit rotated almost equally well).
 // docs/algorithms/optimizer.md, "Initial alignment".
 #include <vector>
 

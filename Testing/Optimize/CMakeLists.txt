@@ -13,7 +13,7 @@ pssm_link_itk(pssmOptimizeTestSupport)
 pssm_target_warnings(pssmOptimizeTestSupport)
 
 pssm_add_gtest(NAME OptimizeIntegrationTests
-  SOURCES OptimizeRunTest.cxx FixedParticlesTest.cxx StepControlTest.cxx
+  SOURCES OptimizeRunTest.cxx FixedParticlesTest.cxx StepControlTest.cxx ScaleInvarianceTest.cxx
   LIBS pssmOptimizeTestSupport
   LABEL integration)
 

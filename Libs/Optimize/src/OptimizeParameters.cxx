@@ -79,7 +79,7 @@ void addScheduleTags(ParameterTable& t) {
         "(consensus split). 1: coverage split: each at the surface point of the first shape farthest from every "
         "particle so far, and on the other shapes at the surface point nearest to its aligned image.")
       .range(0, 1);
-  t.add("initial_alignment", T::Bool, "1",
+  t.add("initial_alignment", T::Bool, "0",
         "Before the first particle: align every shape's surface to the first shape's (ICP from the centroids and "
         "the principal axes) so that the first particle and the split directions fall on the same anatomy "
         "whatever the pose; used when Procrustes removes rotation and translation, no transform_file or "

@@ -151,6 +151,10 @@ void Run<D>::setup() {
   double logSpacing = 0;
   for (int dom = 0; dom < system_->numDomains(); ++dom) logSpacing += std::log(system_->domain(dom).spacing());
   shapeSpaceUnit_ = std::exp(logSpacing / system_->numDomains());
+  bool sameSpacing = true;  // then the unit is that spacing exactly (exp(log h) may round)
+  for (int dom = 1; dom < system_->numDomains(); ++dom)
+    sameSpacing = sameSpacing && system_->domain(dom).spacing() == system_->domain(0).spacing();
+  if (sameSpacing) shapeSpaceUnit_ = system_->domain(0).spacing();
   typename FeatureShapeMatrix<D>::FeatureList features{std::make_shared<PositionFeature<D>>(1.0 / shapeSpaceUnit_)};
   optimizer_ = std::make_unique<Optimizer<D>>(*system_, oo, features);
 }

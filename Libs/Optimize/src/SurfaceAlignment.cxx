@@ -10,7 +10,9 @@
 namespace pssm {
 
 namespace {
-constexpr double kClearlyBetter = 0.5;  ///< a rotated start must halve the RMS
+constexpr double kAlignedDegrees = 20.0;  ///< identity start turned less than this: already aligned
+constexpr double kAlignedRmsRatio = 2.0;  ///< ... and within this factor of the best RMS
+constexpr Eigen::Index kSourcePoints = 800;
 
 template <unsigned D>
 struct Similarity {
@@ -136,7 +138,11 @@ SurfaceAlignmentResult<D> alignSurfaces(const std::vector<PositionsD<D>>& sample
     // the reference grid must span this shape's samples too wherever ICP moves them
     const detail::PointGrid<D> refGrid(ref, cell, 4 * extent + 1e-12);
     const Icp<D> icp{ref, refGrid, scaling, maxIterations, tolerance};
-    const PositionsD<D>& src = samples[s];
+    // ICP moves an even subsample of at most kSourcePoints (the reference keeps all its samples)
+    const PositionsD<D>& all = samples[s];
+    const Eigen::Index m = std::min<Eigen::Index>(all.rows(), kSourcePoints);
+    PositionsD<D> src(m, int(D));
+    for (Eigen::Index k = 0; k < m; ++k) src.row(k) = all.row(k * all.rows() / m);
     const PointD<D> cs = src.colwise().mean().transpose();
     const MatrixD<D> As = axesOf<D>(src, cs);
     const double vs = (src.rowwise() - cs.transpose()).squaredNorm() / double(src.rows());
@@ -153,32 +159,44 @@ SurfaceAlignmentResult<D> alignSurfaces(const std::vector<PositionsD<D>>& sample
       T.t = cr - s0 * (T.R * cs);
       starts.push_back(T);
     }
-    const double cellS = std::max(extentOf<D>(src), 1e-12) / std::sqrt(double(src.rows()));
-    double best = std::numeric_limits<double>::infinity();
+    const double cellS = std::max(extentOf<D>(all), 1e-12) / std::sqrt(double(all.rows()));
+    struct Fit {
+      Similarity<D> T;
+      double score;
+      int iterations;
+      bool converged;
+    };
+    std::vector<Fit> fits;
     for (auto T : starts) {
       int it = 0;
       bool conv = false;
       icp.run(src, T, it, conv);
       // symmetric score: src -> ref and ref -> src (a shape must not hide inside a larger one)
-      PositionsD<D> moved(src.rows(), int(D));
-      for (Eigen::Index i = 0; i < src.rows(); ++i) moved.row(i) = T(src.row(i).transpose()).transpose();
+      // (scored with every sample of the shape, not only the ICP subsample)
+      PositionsD<D> moved(all.rows(), int(D));
+      for (Eigen::Index i = 0; i < all.rows(); ++i) moved.row(i) = T(all.row(i).transpose()).transpose();
       const detail::PointGrid<D> movedGrid(moved, cellS * T.s, 4 * extent + 1e-12);
-      const double score = 0.5 * (rmsTo<D>(moved, refGrid) + rmsTo<D>(ref, movedGrid));
-      // the input pose (the first start) is kept unless a rotated start fits clearly better: a
-      // symmetric shape (an ellipsoid) fits equally well flipped, and a flip there would only
-      // exchange corresponding regions between shapes
-      const bool first = !std::isfinite(best);
-      if (first || score < kClearlyBetter * best) {
-        best = score;
-        TransformD<D> M = TransformD<D>::Identity();
-        M.template topLeftCorner<int(D), int(D)>() = T.s * T.R;
-        M.template topRightCorner<int(D), 1>() = T.t;
-        out.toReference[s] = M;
-        out.rms[s] = score;
-        out.iterations[s] = it;
-        out.converged[s] = conv;
-      }
+      fits.push_back({T, 0.5 * (rmsTo<D>(moved, refGrid) + rmsTo<D>(ref, movedGrid)), it, conv});
     }
+    // The lowest score wins, except that an input pose that is already aligned is kept: when ICP
+    // from the identity turns the shape by less than kAlignedDegrees and fits within
+    // kAlignedRmsRatio of the best start. A near-symmetric shape (an ellipsoid with two similar
+    // radii) can fit a little better with its axes exchanged; taking that would exchange
+    // corresponding regions between shapes of a cohort that was aligned to begin with.
+    std::size_t win = 0;
+    for (std::size_t k = 1; k < fits.size(); ++k)
+      if (fits[k].score < fits[win].score) win = k;
+    const double c = std::clamp(D == 3 ? (fits[0].T.R.trace() - 1.0) / 2.0 : fits[0].T.R.trace() / 2.0, -1.0, 1.0);
+    const double degrees = std::acos(c) * 180.0 / 3.14159265358979323846;
+    if (degrees < kAlignedDegrees && fits[0].score <= kAlignedRmsRatio * fits[win].score) win = 0;
+    const Fit& f = fits[win];
+    TransformD<D> M = TransformD<D>::Identity();
+    M.template topLeftCorner<int(D), int(D)>() = f.T.s * f.T.R;
+    M.template topRightCorner<int(D), 1>() = f.T.t;
+    out.toReference[s] = M;
+    out.rms[s] = f.score;
+    out.iterations[s] = f.iterations;
+    out.converged[s] = f.converged;
   }
   return out;
 }

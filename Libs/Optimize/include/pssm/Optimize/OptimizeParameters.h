@@ -52,7 +52,7 @@ struct OptimizeSettings {
   int procrustesInterval = 3;
   bool procrustesScaling = true;
   bool procrustesRotationTranslation = true;
-  bool initialAlignment = true;
+  bool initialAlignment = false;
   int splitPlacement = 1;  ///< 0: consensus split next to the parent, 1: coverage split
   double relativeWeighting = 1.0, initialRelativeWeighting = 0.05;
   double startingRegularization = 1000.0, endingRegularization = 1.0;

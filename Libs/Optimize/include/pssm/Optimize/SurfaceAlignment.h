@@ -6,8 +6,9 @@
 // choices are never undone. From surface samples (SurfaceDomain::surfaceSamples) every shape is
 // aligned to shape 0 by ICP (nearest sample pairs, least-squares similarity or rigid fit), started
 // from the identity about the centroids and from every proper principal-axes match; the start
-// with the lowest symmetric RMS distance wins, but the identity start (the input pose) is kept
-// unless a rotated start halves the RMS (near-symmetric shapes fit rotated almost equally well).
+// with the lowest symmetric RMS distance wins, except that an input pose that is already aligned
+// (ICP from the identity turns it by < 20 degrees and fits within 2x the best RMS) is kept:
+// near-symmetric shapes can fit slightly better with exchanged axes.
 // docs/algorithms/optimizer.md, "Initial alignment".
 #include <vector>
 

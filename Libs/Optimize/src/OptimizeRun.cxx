@@ -241,6 +241,9 @@ PhaseSettings Run<D>::phaseBase(const std::string& name, int iterations, double 
   p.procrustes.translation = s_.procrustesRotationTranslation;
   p.procrustes.minimumPoints = 10;
   p.curvatureStrength = s_.adaptivityMode == 1 ? 0.0 : rho;
+  // drift removal under the mean energy only (initialization): under the ensemble entropy it also
+  // blocks the collective sliding a moving feature needs (box-bump 2D: first mode 61% with, 93% without)
+  p.driftFree = !entropy;
   return p;
 }
 

@@ -68,7 +68,7 @@ function(pssm_add_gtest)
   target_link_libraries(${A_NAME} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${A_NAME} PRIVATE
     PSSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PSSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    PSSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/data/reference"
     PSSM_BINARY_DIR="${PROJECT_BINARY_DIR}"
     PSSM_TOOL_DIR="${PROJECT_BINARY_DIR}/bin")
   pssm_target_warnings(${A_NAME})

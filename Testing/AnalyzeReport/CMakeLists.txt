@@ -22,7 +22,7 @@ set_tests_properties(AnalyzeReport.chromium PROPERTIES LABELS integration TIMEOU
 if(TARGET pssm-analyze)
   add_test(NAME AnalyzeReport.chromium_ellipsoid_particles
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ReportChromiumCheck.sh --analyze $<TARGET_FILE:pssm-analyze>
-            ${PROJECT_SOURCE_DIR}/../shared/data/shapeworks/ellipsoid_particles
+            ${PROJECT_SOURCE_DIR}/Testing/data/reference/shapeworks/ellipsoid_particles
             ${CMAKE_CURRENT_BINARY_DIR}/chromium-ellipsoid-particles)
   set_tests_properties(AnalyzeReport.chromium_ellipsoid_particles PROPERTIES LABELS integration TIMEOUT 300)
 endif()

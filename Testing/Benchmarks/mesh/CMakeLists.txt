@@ -6,7 +6,7 @@ if(CGAL_FOUND)
   add_executable(pssm-bench-geodesics GeodesicsBenchmark.cxx)
   target_link_libraries(pssm-bench-geodesics PRIVATE ParticleSSM::Mesh ParticleSSM::IO pssmMeshTestShapes
                         pssmMeshCgalExact)
-  target_compile_definitions(pssm-bench-geodesics PRIVATE PSSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(pssm-bench-geodesics PRIVATE PSSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/data/reference")
   pssm_target_warnings(pssm-bench-geodesics)
   set_target_properties(pssm-bench-geodesics PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()

@@ -8,7 +8,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 src="$(cd "$here/../../.." && pwd)"
 tools="$(cd "${1:-$src/build/bin}" && pwd)"
-data="$(cd "${2:-$src/../shared/data/shapeworks}" && pwd)"
+data="$(cd "${2:-$src/Testing/data/reference/shapeworks}" && pwd)"
 threads="${3:-0}"
 groom="$tools/pssm-groom"
 [ -x "$groom" ] || { echo "run.sh: $groom not found (build pssm-groom first)" >&2; exit 2; }

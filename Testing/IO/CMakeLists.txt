@@ -5,7 +5,7 @@ pssm_add_gtest(NAME pssmIOTests
   LABEL unit)
 target_include_directories(pssmIOTests PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Common)
 
-# The reference system's real files in Testing/data/reference (a copy of ../shared/data: parameter files, meshes, particles, images).
+# The reference system's real files in Testing/data/reference (parameter files, meshes, particles, images).
 pssm_add_gtest(NAME pssmIODataTests
   SOURCES ReferenceXmlTest.cxx ReferenceDataTest.cxx
   LIBS ParticleSSM::IO

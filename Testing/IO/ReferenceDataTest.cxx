@@ -1,4 +1,4 @@
-// Reading the real third-party files in ../shared/data: meshes from the reference system and
+// Reading the real third-party files in Testing/data/reference: meshes from the reference system and
 // CGAL, the reference system's particle files and segmentations.
 #include <filesystem>
 #include <map>
@@ -24,7 +24,7 @@ class ReferenceData : public ::testing::Test {
 protected:
   void SetUp() override {
     if (!fs::is_directory(kData + "/shapeworks"))
-      FAIL() << "reference data not found at " << kData << " (it lives beside the clone in ../shared/data)";
+      FAIL() << "reference data not found at " << kData << " (Testing/data/reference in the source tree)";
   }
 };
 

@@ -1,4 +1,4 @@
-// The reader handles the reference system's own parameter files (../shared/data/shapeworks):
+// The reader handles the reference system's own parameter files (Testing/data/reference/shapeworks):
 // no root element, comments, multi-line lists, headers with and without encoding. The tables
 // below list the v5.2/v6 optimizer tags and the v1.4 groom/analysis tags those files use; each
 // stage's own table (Libs/<Stage>) must accept the same files for that stage.
@@ -134,7 +134,7 @@ class ReferenceXml : public ::testing::Test {
 protected:
   void SetUp() override {
     if (!fs::is_directory(kData))
-      FAIL() << "reference data not found at " << kData << " (it lives beside the clone in ../shared/data)";
+      FAIL() << "reference data not found at " << kData << " (Testing/data/reference in the source tree)";
   }
 };
 

@@ -1,5 +1,5 @@
 // MeshFIM against CGAL's exact polyhedral geodesics (Surface_mesh_shortest_path) on generated
-// meshes and on the real meshes of ../shared/data (hand, hemisphere; the femur is in the slow tests).
+// meshes and on the real meshes of Testing/data/reference (hand, hemisphere; the femur is in the slow tests).
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -3,7 +3,7 @@
 # system's real data, the 30 unprepped ellipsoids (native groom file) and the 10 tori
 # (torus.groom.xml unchanged, on a copy). Prints one line per cohort.
 #   Testing/Benchmarks/groom/run.sh [TOOL_DIR] [DATA_DIR] [THREADS]
-# TOOL_DIR defaults to build/bin, DATA_DIR to ../shared/data/shapeworks beside the source tree.
+# TOOL_DIR defaults to build/bin, DATA_DIR to Testing/data/reference/shapeworks.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 src="$(cd "$here/../../.." && pwd)"

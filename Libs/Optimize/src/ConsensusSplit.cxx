@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "PointGrid.h"
 #include "pssm/Common/Exceptions.h"
 
 namespace pssm {
@@ -76,14 +77,7 @@ SplitReport consensusSplit(ParticleSystem<D>& system, int d, int count, std::uin
       all[std::size_t(dom)].row(n + j) = child.transpose();
     }
   }
-  std::vector<std::vector<bool>> fixedFlags(all.size());
-  for (int dom = 0; dom < system.numDomains(); ++dom)
-    for (int i = 0; i < system.numParticles(system.typeOf(dom)); ++i)
-      fixedFlags[std::size_t(dom)].push_back(system.isParticleFixed(dom, i));
   system.setAllLocalPositions(all, /*project=*/false);  // children are projected above
-  for (int dom = 0; dom < system.numDomains(); ++dom)
-    for (std::size_t i = 0; i < fixedFlags[std::size_t(dom)].size(); ++i)
-      if (fixedFlags[std::size_t(dom)][i]) system.setParticleFixed(dom, int(i), true);
   return report;
 }
 
@@ -111,6 +105,9 @@ SplitReport coverageSplit(ParticleSystem<D>& system, int d, int count, const std
     toWorld[std::size_t(s)] = system.localToWorld(s);
     toLocal[std::size_t(s)] = toWorld[std::size_t(s)].inverse();
   }
+  std::vector<std::unique_ptr<detail::SampleIndex<D>>> index(static_cast<std::size_t>(N));  // shape 0 unused
+  for (int s = 1; s < N; ++s)
+    index[std::size_t(s)] = std::make_unique<detail::SampleIndex<D>>(samples[std::size_t(system.domainIndex(s, d))]);
   SplitReport report;
   report.added = count;
   for (int j = 0; j < count; ++j) {
@@ -121,25 +118,12 @@ SplitReport coverageSplit(ParticleSystem<D>& system, int d, int count, const std
     for (int s = 1; s < N; ++s) {
       const int dom = system.domainIndex(s, d);
       const PointD<D> target = applyTransform<D>(toLocal[std::size_t(s)], w);
-      const auto& q = samples[std::size_t(dom)];
-      std::size_t best = 0;
-      double bd = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < q.size(); ++k) {
-        const double dd = (q[k] - target).squaredNorm();
-        if (dd < bd) bd = dd, best = k;
-      }
-      all[std::size_t(dom)].row(n + j) = q[best].transpose();
+      const detail::SampleIndex<D>& q = *index[std::size_t(s)];
+      all[std::size_t(dom)].row(n + j) = q.points.row(q.nearest(target)).transpose();
     }
     for (std::size_t k = 0; k < q0.size(); ++k) gap[k] = std::min(gap[k], (q0[k] - p0).norm());
   }
-  std::vector<std::vector<bool>> fixedFlags(all.size());
-  for (int dom = 0; dom < system.numDomains(); ++dom)
-    for (int i = 0; i < system.numParticles(system.typeOf(dom)); ++i)
-      fixedFlags[std::size_t(dom)].push_back(system.isParticleFixed(dom, i));
   system.setAllLocalPositions(all, /*project=*/false);  // samples lie on the surface
-  for (int dom = 0; dom < system.numDomains(); ++dom)
-    for (std::size_t i = 0; i < fixedFlags[std::size_t(dom)].size(); ++i)
-      if (fixedFlags[std::size_t(dom)][i]) system.setParticleFixed(dom, int(i), true);
   return report;
 }
 

@@ -1,6 +1,7 @@
 #include "pssm/Optimize/Coverage.h"
 
 #include "PointGrid.h"
+#include "pssm/Common/Exceptions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,14 +33,16 @@ DomainCoverage coverageOf(const PositionsD<D>& particles, const std::vector<Poin
 }
 
 template <unsigned D>
-CoverageReport measureCoverage(const ParticleSystem<D>& system, std::size_t maxSamples) {
+CoverageReport measureCoverage(const ParticleSystem<D>& system, const std::vector<std::vector<PointD<D>>>& samples) {
   CoverageReport rep;
   const int nd = system.numDomains();
+  if (int(samples.size()) != nd)
+    throw InvalidArgument("coverage: " + std::to_string(samples.size()) + " sample sets for " + std::to_string(nd) +
+                          " domains");
   rep.domains.resize(std::size_t(nd));
 #pragma omp parallel for schedule(dynamic, 1)
   for (int dom = 0; dom < nd; ++dom)
-    rep.domains[std::size_t(dom)] =
-        coverageOf<D>(system.localPositions(dom), system.domain(dom).surfaceSamples(maxSamples));
+    rep.domains[std::size_t(dom)] = coverageOf<D>(system.localPositions(dom), samples[std::size_t(dom)]);
   double sum = 0;
   for (int dom = 0; dom < nd; ++dom) {
     const double c = rep.domains[std::size_t(dom)].coverage;
@@ -50,9 +53,20 @@ CoverageReport measureCoverage(const ParticleSystem<D>& system, std::size_t maxS
   return rep;
 }
 
+template <unsigned D>
+CoverageReport measureCoverage(const ParticleSystem<D>& system, std::size_t maxSamples) {
+  std::vector<std::vector<PointD<D>>> samples(static_cast<std::size_t>(system.numDomains()));
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int dom = 0; dom < system.numDomains(); ++dom)
+    samples[std::size_t(dom)] = system.domain(dom).surfaceSamples(maxSamples);
+  return measureCoverage<D>(system, samples);
+}
+
 template DomainCoverage coverageOf<2>(const PositionsD<2>&, const std::vector<PointD<2>>&);
 template DomainCoverage coverageOf<3>(const PositionsD<3>&, const std::vector<PointD<3>>&);
 template CoverageReport measureCoverage<2>(const ParticleSystem<2>&, std::size_t);
 template CoverageReport measureCoverage<3>(const ParticleSystem<3>&, std::size_t);
+template CoverageReport measureCoverage<2>(const ParticleSystem<2>&, const std::vector<std::vector<PointD<2>>>&);
+template CoverageReport measureCoverage<3>(const ParticleSystem<3>&, const std::vector<std::vector<PointD<3>>>&);
 
 }  // namespace pssm

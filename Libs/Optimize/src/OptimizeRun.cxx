@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "PointGrid.h"
 #include "RunOutputs.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Logger.h"
@@ -51,17 +52,17 @@ private:
   void setup();
   void plan();
   void placeAlignedFirstParticles();
-  /// Surface samples of every domain for the coverage split (computed once).
-  const std::vector<std::vector<PointD<D>>>& splitSamples() {
-    if (splitSamples_.empty()) {
-      splitSamples_.resize(std::size_t(system_->numDomains()));
+  /// Surface samples of every domain for the coverage split and the coverage figure (computed once).
+  const std::vector<std::vector<PointD<D>>>& surfaceSamples() {
+    if (surfaceSamples_.empty()) {
+      surfaceSamples_.resize(std::size_t(system_->numDomains()));
 #pragma omp parallel for schedule(dynamic, 1)
       for (int dom = 0; dom < system_->numDomains(); ++dom)
-        splitSamples_[std::size_t(dom)] = system_->domain(dom).surfaceSamples(20000);
+        surfaceSamples_[std::size_t(dom)] = system_->domain(dom).surfaceSamples(20000);
     }
-    return splitSamples_;
+    return surfaceSamples_;
   }
-  std::vector<std::vector<PointD<D>>> splitSamples_;
+  std::vector<std::vector<PointD<D>>> surfaceSamples_;
   CheckpointData snapshot(int phaseIndex) const;
   void restore(const CheckpointData& c);
   std::string checkpointPath() const { return (fs::path(s_.outputDir) / "checkpoint.bin").string(); }
@@ -189,9 +190,8 @@ void Run<D>::placeAlignedFirstParticles() {
     {
       const MatrixD<D> A = al.toReference[std::size_t(sh)].template topLeftCorner<int(D), int(D)>();
       const double sc = std::pow(std::abs(A.determinant()), 1.0 / double(D));
-      const double c = std::clamp(D == 3 ? ((A / sc).trace() - 1.0) / 2.0 : (A / sc).trace() / 2.0, -1.0, 1.0);
       log::debug(inputStem(s_.inputs[std::size_t(system_->domainIndex(sh, 0))]) + ": aligned by " +
-                  formatDouble(std::acos(c) * 180.0 / 3.14159265358979323846) + " degrees, scale " + formatDouble(sc) +
+                  formatDouble(detail::rotationDegrees<D>(A)) + " degrees, scale " + formatDouble(sc) +
                   ", RMS " + formatDouble(al.rms[std::size_t(sh)]));
     }
     if (!al.converged[std::size_t(sh)])
@@ -213,10 +213,8 @@ void Run<D>::placeAlignedFirstParticles() {
       const PointD<D> target = applyTransform<D>(toLocal, w0);
       const auto& cand = samples[std::size_t(dom)];
       if (cand.empty()) throw InvalidArgument(s_.inputs[std::size_t(dom)] + ": no valid surface point for the first particle");
-      std::size_t best = 0;
-      for (std::size_t c = 1; c < cand.size(); ++c)
-        if ((cand[c] - target).squaredNorm() < (cand[best] - target).squaredNorm()) best = c;
-      first[std::size_t(dom)].row(0) = cand[best].transpose();
+      const detail::SampleIndex<D> index(cand);
+      first[std::size_t(dom)].row(0) = index.points.row(index.nearest(target));
     }
   }
   system_->setAllLocalPositions(first);
@@ -393,7 +391,7 @@ RunSummary Run<D>::execute() {
         const int count = std::size_t(d) < ph.split.size() ? ph.split[std::size_t(d)] : 0;
         if (count <= 0) continue;
         const int n = system_->numParticles(d);
-        const SplitReport rep = s_.splitPlacement == 1 ? coverageSplit<D>(*system_, d, count, splitSamples())
+        const SplitReport rep = s_.splitPlacement == 1 ? coverageSplit<D>(*system_, d, count, surfaceSamples())
                                                        : consensusSplit<D>(*system_, d, count, s_.randomSeed);
         if (rep.fallbacks > 0) log::info("split " + std::to_string(ph.splitRound) + ": " + std::to_string(rep.fallbacks) +
                                          " new particles needed a fallback placement");
@@ -430,7 +428,7 @@ RunSummary Run<D>::execute() {
     });
     if (interrupted) break;
     {
-      const CoverageReport cov = measureCoverage<D>(*system_);
+      const CoverageReport cov = measureCoverage<D>(*system_, surfaceSamples());
       phaseCoverage_[std::size_t(pi)] = cov.worst;
       phaseCoverageMean_[std::size_t(pi)] = cov.mean;
       sum.finalCoverage = cov.worst;

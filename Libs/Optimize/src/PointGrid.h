@@ -1,10 +1,13 @@
 #pragma once
 // Uniform hash grid of points with exact nearest-neighbour queries (internal to Optimize:
 // coverage and the initial surface alignment). Deterministic: ties go to the lower row.
+#include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -79,4 +82,31 @@ private:
   std::unordered_map<Key, std::vector<int>, Hash> cells_;
   long maxRing_;
 };
+/// Surface samples with their grid: nearest(x) is the row of the sample closest to x (ties: the
+/// lower row), for queries anywhere (the grid spans four times the samples' extent).
+template <unsigned D>
+struct SampleIndex {
+  PositionsD<D> points;
+  std::unique_ptr<PointGrid<D>> grid;
+  explicit SampleIndex(const std::vector<PointD<D>>& samples) : points(Eigen::Index(samples.size()), int(D)) {
+    for (std::size_t k = 0; k < samples.size(); ++k) points.row(Eigen::Index(k)) = samples[k].transpose();
+    if (samples.empty()) return;
+    const double extent = std::max((points.colwise().maxCoeff() - points.colwise().minCoeff()).maxCoeff(), 1e-12);
+    const double cell = extent / std::max(1.0, std::pow(double(samples.size()), 1.0 / double(D - 1)));
+    grid = std::make_unique<PointGrid<D>>(points, cell, 4 * extent);
+  }
+  SampleIndex(const SampleIndex&) = delete;  // the grid refers to `points`
+  SampleIndex& operator=(const SampleIndex&) = delete;
+  int nearest(const PointD<D>& x) const { return grid->nearest(x).second; }
+};
+
+/// Rotation angle in degrees of the rotation part of a similarity's linear part A (scale removed).
+template <unsigned D>
+double rotationDegrees(const MatrixD<D>& A) {
+  const double sc = std::pow(std::abs(A.determinant()), 1.0 / double(D));
+  const MatrixD<D> R = A / sc;
+  const double c = std::max(-1.0, std::min(1.0, D == 3 ? (R.trace() - 1.0) / 2.0 : R.trace() / 2.0));
+  return std::acos(c) * 180.0 / 3.14159265358979323846;
+}
+
 }  // namespace pssm::detail

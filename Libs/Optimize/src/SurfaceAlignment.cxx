@@ -186,8 +186,7 @@ SurfaceAlignmentResult<D> alignSurfaces(const std::vector<PositionsD<D>>& sample
     std::size_t win = 0;
     for (std::size_t k = 1; k < fits.size(); ++k)
       if (fits[k].score < fits[win].score) win = k;
-    const double c = std::clamp(D == 3 ? (fits[0].T.R.trace() - 1.0) / 2.0 : fits[0].T.R.trace() / 2.0, -1.0, 1.0);
-    const double degrees = std::acos(c) * 180.0 / 3.14159265358979323846;
+    const double degrees = detail::rotationDegrees<D>(fits[0].T.R);
     if (degrees < kAlignedDegrees && fits[0].score <= kAlignedRmsRatio * fits[win].score) win = 0;
     const Fit& f = fits[win];
     TransformD<D> M = TransformD<D>::Identity();

@@ -118,7 +118,7 @@ void ParticleSystem<D>::setAllLocalPositions(const std::vector<Positions>& perDo
   }
   for (int dom = 0; dom < numDomains(); ++dom) {
     local_[std::size_t(dom)] = std::move(placed[std::size_t(dom)]);
-    fixed_[std::size_t(dom)].assign(std::size_t(local_[std::size_t(dom)].rows()), 0);
+    fixed_[std::size_t(dom)].resize(std::size_t(local_[std::size_t(dom)].rows()), 0);  // existing rows keep theirs
     rebuildGrid(dom);
   }
   counts_ = counts;

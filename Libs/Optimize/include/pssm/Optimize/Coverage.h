@@ -34,5 +34,8 @@ DomainCoverage coverageOf(const PositionsD<D>& particles, const std::vector<Poin
 /// maxSamples surface samples per domain.
 template <unsigned D>
 CoverageReport measureCoverage(const ParticleSystem<D>& system, std::size_t maxSamples = 20000);
+/// The same with samples given per domain (domainIndex order), e.g. kept across phases.
+template <unsigned D>
+CoverageReport measureCoverage(const ParticleSystem<D>& system, const std::vector<std::vector<PointD<D>>>& samples);
 
 }  // namespace pssm

@@ -67,7 +67,8 @@ public:
   /// domain of a type. With `project`, points are projected onto their domain (a point already
   /// within the projection tolerance is kept bit-for-bit) unless the domain is fixed, and must
   /// then be valid. Throws InvalidArgument naming the domain and particle for a count mismatch,
-  /// a non-finite point, a failed projection or an invalid point. Fixed flags are cleared.
+  /// a non-finite point, a failed projection or an invalid point. Particles that existed keep their
+  /// fixed flag (rows beyond the old count start free), as split() does.
   void setAllLocalPositions(const std::vector<Positions>& perDomain, bool project = true);
 
   const Positions& localPositions(int dom) const { return local_[std::size_t(dom)]; }

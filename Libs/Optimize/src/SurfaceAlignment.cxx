@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "PointGrid.h"
+#include "pssm/Alignment/Similarity.h"
 #include "pssm/Common/Exceptions.h"
 
 namespace pssm {
@@ -22,24 +23,14 @@ struct Similarity {
   PointD<D> operator()(const PointD<D>& x) const { return s * (R * x) + t; }
 };
 
-/// Least-squares similarity (Umeyama) mapping rows of A onto rows of B; det R = +1.
+/// Least-squares similarity mapping rows of A onto rows of B (Alignment's alignPoints; det R = +1).
 template <unsigned D>
 Similarity<D> fit(const PositionsD<D>& A, const PositionsD<D>& B, bool scaling) {
-  const PointD<D> ca = A.colwise().mean().transpose(), cb = B.colwise().mean().transpose();
-  MatrixD<D> C = MatrixD<D>::Zero();
-  double va = 0;
-  for (Eigen::Index i = 0; i < A.rows(); ++i) {
-    const PointD<D> a = A.row(i).transpose() - ca, b = B.row(i).transpose() - cb;
-    C += b * a.transpose();
-    va += a.squaredNorm();
-  }
-  Eigen::JacobiSVD<MatrixD<D>> svd(C, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  MatrixD<D> S = MatrixD<D>::Identity();
-  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) S(D - 1, D - 1) = -1;
+  const SimilarityTransform t = alignPoints(PointMatrix(A), PointMatrix(B), scaling);
   Similarity<D> T;
-  T.R = svd.matrixU() * S * svd.matrixV().transpose();
-  T.s = scaling && va > 0 ? (svd.singularValues().asDiagonal() * S).trace() / va : 1.0;
-  T.t = cb - T.s * (T.R * ca);
+  T.s = t.scale;
+  T.R = t.rotation;
+  T.t = t.translation;
   return T;
 }
 

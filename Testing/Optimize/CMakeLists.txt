@@ -3,7 +3,7 @@ if(NOT TARGET pssmOptimize)
 endif()
 pssm_add_gtest(NAME OptimizeUnitTests
   SOURCES SurfaceEntropyTest.cxx ShapeSpaceTermsTest.cxx OptimizeParametersTest.cxx ConsensusSplitTest.cxx
-          CoverageTest.cxx SurfaceAlignmentTest.cxx
+          CoverageTest.cxx SurfaceAlignmentTest.cxx ExtensionPointsTest.cxx
   LIBS ParticleSSM::Optimize
   LABEL unit)
 

@@ -11,6 +11,7 @@
 
 #include "OptimizeTestSupport.h"
 #include "pssm/IO/ParticleFile.h"
+#include "pssm/Optimize/Checkpoint.h"
 #include "pssm/Optimize/OptimizeParameters.h"
 #include "pssm/Optimize/OptimizeRun.h"
 
@@ -41,13 +42,12 @@ std::string parameterXml(const std::string& outputDir, const std::string& body) 
   return s + body;
 }
 
-void optimizeWith(const std::string& dir, const std::string& xml) {
+RunSummary optimizeWith(const std::string& dir, const std::string& xml, RunOptions o = {}) {
   const std::string path = dir + "/params_" + std::to_string(std::hash<std::string>{}(xml)) + ".xml";
   std::ofstream(path) << xml;
   const Parameters p = parseParameterFile(path, optimizeParameterTable());
-  RunOptions o;
   o.showProgress = false;
-  runOptimization(optimizeSettingsFrom(p), p, o);
+  return runOptimization(optimizeSettingsFrom(p), p, o);
 }
 
 FixedCohort makeCohort(const std::string& name) {
@@ -65,11 +65,15 @@ FixedCohort makeCohort(const std::string& name) {
 }
 
 // Optimize only (processing_mode -2) from the cohort's start particles, with `extra` parameters.
-std::vector<PointMatrix> restartFrom(const FixedCohort& c, const std::string& out, const std::string& extra) {
+std::string restartXml(const std::string& out, const std::string& extra) {
   std::string body = "<processing_mode>-2</processing_mode>\n<optimization_iterations>10</optimization_iterations>\n"
                      "<point_files>\n";
   for (int i = 0; i < kShapes; ++i) body += "start/e" + std::to_string(i) + "_local.particles\n";
-  optimizeWith(c.dir, parameterXml(out, body + "</point_files>\n" + extra));
+  return parameterXml(out, body + "</point_files>\n" + extra);
+}
+
+std::vector<PointMatrix> restartFrom(const FixedCohort& c, const std::string& out, const std::string& extra) {
+  optimizeWith(c.dir, restartXml(out, extra));
   std::vector<PointMatrix> result;
   for (int i = 0; i < kShapes; ++i) result.push_back(readParticles(c.dir + "/" + out + "/e" + std::to_string(i) + "_local.particles"));
   return result;
@@ -131,5 +135,58 @@ TEST(FixedParticles, FixedDomainKeepsEveryParticleWhileOtherDomainsMove) {
       EXPECT_EQ(unchanged, kParticles) << "fixed domain " << dom << ": " << kParticles - unchanged << " particles changed";
     else
       EXPECT_GT(moved, kParticles / 2) << "domain " << dom << ": only " << moved << " particles moved";
+  }
+}
+
+// --resume keeps the fixed landmarks: interrupted inside the optimization and resumed, the run
+// ends in the same files as the uninterrupted one, and the fixed particles never moved.
+TEST(FixedParticles, FixedLandmarksSurviveResumeBitForBit) {
+  const FixedCohort c = makeCohort("fixed-resume");
+  const std::vector<std::pair<int, int>> fixed = {{0, 3}, {1, 0}, {2, 31}, {3, 9}};
+  std::string list = "<fixed_landmarks>";
+  for (const auto& [dom, i] : fixed) list += " " + std::to_string(dom) + " " + std::to_string(i);
+  list += " </fixed_landmarks>\n<checkpointing_interval>3</checkpointing_interval>\n";
+  const std::string xml = restartXml("out", list);
+  optimizeWith(c.dir, xml);
+  std::vector<std::string> ref;
+  for (int i = 0; i < kShapes; ++i) ref.push_back(readFileBytes(c.dir + "/out/e" + std::to_string(i) + "_local.particles"));
+  const std::string refLog = readFileBytes(c.dir + "/out/energy.csv");
+  fs::remove_all(c.dir + "/out");
+  RunOptions stop;
+  stop.stopAfterIterations = 4;
+  ASSERT_TRUE(optimizeWith(c.dir, xml, stop).interrupted);
+  RunOptions resume;
+  resume.resume = true;
+  optimizeWith(c.dir, xml, resume);
+  for (int i = 0; i < kShapes; ++i)
+    EXPECT_EQ(ref[std::size_t(i)], readFileBytes(c.dir + "/out/e" + std::to_string(i) + "_local.particles")) << i;
+  EXPECT_EQ(refLog, readFileBytes(c.dir + "/out/energy.csv"));
+  for (const auto& [dom, i] : fixed) {
+    const PointMatrix before = readParticles(c.startFiles[std::size_t(dom)]);
+    const PointMatrix after = readParticles(c.dir + "/out/e" + std::to_string(dom) + "_local.particles");
+    EXPECT_TRUE(sameBits(before, after, i)) << "fixed particle " << i << " of domain " << dom << " moved";
+  }
+}
+
+// The checkpoint itself carries the fixed flags: resumed with a parameter file that no longer
+// lists them (a warning says the parameters differ), the particles stay fixed.
+TEST(FixedParticles, CheckpointStoresTheFixedFlags) {
+  const FixedCohort c = makeCohort("fixed-checkpoint");
+  const std::string withFixed = restartXml("out", "<fixed_landmarks>0 5 2 7</fixed_landmarks>\n");
+  RunOptions stop;
+  stop.stopAfterIterations = 3;
+  ASSERT_TRUE(optimizeWith(c.dir, withFixed, stop).interrupted);
+  const CheckpointData ck = readCheckpoint(c.dir + "/out/checkpoint.bin");
+  ASSERT_EQ(ck.fixedParticles.size(), std::size_t(kShapes));
+  EXPECT_EQ(ck.fixedParticles[0], std::vector<int>{5});
+  EXPECT_EQ(ck.fixedParticles[2], std::vector<int>{7});
+  EXPECT_TRUE(ck.fixedParticles[1].empty());
+  RunOptions resume;
+  resume.resume = true;
+  optimizeWith(c.dir, restartXml("out", ""), resume);
+  for (const auto& [dom, i] : std::vector<std::pair<int, int>>{{0, 5}, {2, 7}}) {
+    const PointMatrix before = readParticles(c.startFiles[std::size_t(dom)]);
+    const PointMatrix after = readParticles(c.dir + "/out/e" + std::to_string(dom) + "_local.particles");
+    EXPECT_TRUE(sameBits(before, after, i)) << "fixed particle " << i << " of domain " << dom << " moved";
   }
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 
 #include "pssm/Common/Logger.h"
@@ -32,20 +33,20 @@ const std::string kMin = "<number_of_particles>32</number_of_particles>\n<inputs
 TEST(OptimizeParameters, ReferenceDefaultsV52) {
   const Parameters p = parse(kMin);
   const OptimizeSettings s = optimizeSettingsFrom(p);
-  EXPECT_EQ(s.processingMode, 3);
-  EXPECT_EQ(s.optimizationIterations, 2000);
-  EXPECT_EQ(s.iterationsPerSplit, 1000);
-  EXPECT_EQ(s.procrustesInterval, 3);
-  EXPECT_TRUE(s.procrustesScaling);
-  EXPECT_DOUBLE_EQ(s.relativeWeighting, 1.0);
-  EXPECT_DOUBLE_EQ(s.initialRelativeWeighting, 0.05);
-  EXPECT_DOUBLE_EQ(s.startingRegularization, 1000.0);
-  EXPECT_DOUBLE_EQ(s.endingRegularization, 1.0);
-  EXPECT_EQ(s.recomputeRegularizationInterval, 1);
+  EXPECT_EQ(s.schedule.processingMode, 3);
+  EXPECT_EQ(s.schedule.optimizationIterations, 2000);
+  EXPECT_EQ(s.schedule.iterationsPerSplit, 1000);
+  EXPECT_EQ(s.schedule.procrustesInterval, 3);
+  EXPECT_TRUE(s.schedule.procrustesScaling);
+  EXPECT_DOUBLE_EQ(s.schedule.relativeWeighting, 1.0);
+  EXPECT_DOUBLE_EQ(s.schedule.initialRelativeWeighting, 0.05);
+  EXPECT_DOUBLE_EQ(s.schedule.startingRegularization, 1000.0);
+  EXPECT_DOUBLE_EQ(s.schedule.endingRegularization, 1.0);
+  EXPECT_EQ(s.schedule.recomputeRegularizationInterval, 1);
   EXPECT_TRUE(s.saveInitSplits);
   EXPECT_EQ(s.checkpointingInterval, 50);
-  EXPECT_DOUBLE_EQ(s.initCriterion, 1e-6);
-  EXPECT_DOUBLE_EQ(s.optCriterion, 1e-6);
+  EXPECT_DOUBLE_EQ(s.schedule.initCriterion, 1e-6);
+  EXPECT_DOUBLE_EQ(s.schedule.optCriterion, 1e-6);
   EXPECT_EQ(s.outputTransformFile, "transform");
   EXPECT_EQ(s.numberOfShapes(), 2);
   EXPECT_EQ(s.outputDir, "/tmp");
@@ -56,9 +57,9 @@ TEST(OptimizeParameters, ReferenceSphereXmlParsesUnchanged) {
   ScopedLogCapture capture(LogLevel::Warning);
   const Parameters p = parseParameterFile(xml, optimizeParameterTable(), kNoFiles);
   const OptimizeSettings s = optimizeSettingsFrom(p);
-  EXPECT_EQ(s.numberOfParticles, std::vector<int>{32});
-  EXPECT_DOUBLE_EQ(s.endingRegularization, 10.0);
-  EXPECT_EQ(s.procrustesInterval, 1);
+  EXPECT_EQ(s.schedule.numberOfParticles, std::vector<int>{32});
+  EXPECT_DOUBLE_EQ(s.schedule.endingRegularization, 10.0);
+  EXPECT_EQ(s.schedule.procrustesInterval, 1);
   EXPECT_EQ(s.inputs.size(), 4u);
   EXPECT_EQ(fs::path(s.inputs[0]).filename(), "sphere10_DT.nrrd");
   EXPECT_NE(capture.text().find("<verbosity>"), std::string::npos);  // accepted, not acted on: warns
@@ -111,7 +112,11 @@ TEST(OptimizeParameters, ListLengthErrorsNameFileAndLine) {
 TEST(OptimizeParameters, UnsupportedValuesAreErrors) {
   EXPECT_NE(errorOf(kMin + "<pairwise_potential_type>1</pairwise_potential_type>").find("not implemented"),
             std::string::npos);
-  EXPECT_NE(errorOf(kMin + "<domain_type>mesh</domain_type>").find("<domain_type> 'mesh' is not implemented"),
+  EXPECT_NE(errorOf(kMin + "<domain_type>mesh</domain_type>").find("<domain_type> 'mesh' is not a domain type (known: image)"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kMin + "<shape_model>median</shape_model>").find("<shape_model> 'median' is not a shape model (known: mean"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kMin + "<armijo>1.5</armijo>").find("tag <armijo> value 1.5 is out of range (must be [0.0001, 0.99])"),
             std::string::npos);
   EXPECT_NE(errorOf(kMin + "<optimization_iterations>1.5</optimization_iterations>").find("/tmp/p.xml:4"),
             std::string::npos);
@@ -137,6 +142,132 @@ TEST(OptimizeParameters, V14AndV6TagsAreAccepted) {
                                     "<procrustes_rotation_translation>0</procrustes_rotation_translation>");
   const OptimizeSettings s = optimizeSettingsFrom(p);
   EXPECT_EQ(s.outputPointsPrefix, "out/pts");
-  EXPECT_FALSE(s.procrustesRotationTranslation);
-  EXPECT_NE(capture.text().find("<narrow_band>"), std::string::npos);
+  EXPECT_FALSE(s.schedule.procrustesRotationTranslation);
+  EXPECT_EQ(capture.text().find("<narrow_band>"), std::string::npos);  // acted on since issue 10
+  EXPECT_NE(capture.text().find("<use_shape_statistics_after>"), std::string::npos);
+  EXPECT_DOUBLE_EQ(s.implicitDomain.narrowBand, 4.0);
+  EXPECT_DOUBLE_EQ(optimizeSettingsFrom(parse(kMin + "<narrow_band>2.5</narrow_band>")).implicitDomain.narrowBand, 2.5);
+}
+
+// One source of defaults: the structs' default member values are the table's. The settings of a
+// file with only the required tags, written back as XML and read again, resolve to the same value
+// for every tag of the table as the bare file does; so do default-constructed structs.
+TEST(OptimizeDefaults, StructDefaultsAreTheTablesDefaults) {
+  OptimizeSettings s;  // every field default-constructed
+  s.inputs = {"/tmp/a.nrrd", "/tmp/b.nrrd"};
+  s.schedule.numberOfParticles = {32};
+  const Parameters fromStructs = parse(optimizeParametersXml(s));
+  const Parameters fromTable = parse(kMin);
+  EXPECT_EQ(fromStructs.toXml(), fromTable.toXml());
+  // and the reading side maps every tag onto the field that has its default
+  const OptimizeSettings r = optimizeSettingsFrom(fromTable);
+  OptimizeSettings expect = s;
+  expect.outputDir = "/tmp";  // empty output_dir: the parameter file's folder
+  expect.parameterFile = r.parameterFile;
+  EXPECT_EQ(optimizeParametersXml(r), optimizeParametersXml(expect));
+}
+
+TEST(OptimizeDefaults, EveryTagRoundTripsThroughTheSettings) {
+  // non-default values everywhere: reading the written file gives the same settings back
+  OptimizeSettings s;
+  s.inputs = {"/tmp/a.nrrd", "/tmp/b.nrrd", "/tmp/c.nrrd", "/tmp/d.nrrd"};
+  s.domainsPerShape = 2;
+  s.outputDir = "/tmp/out";
+  s.schedule.numberOfParticles = {48, 20};
+  s.schedule.processingMode = 2;
+  s.schedule.adaptivityStrength = 0.25;
+  s.schedule.optimizationIterations = 321;
+  s.schedule.iterationsPerSplit = 77;
+  s.schedule.initCriterion = 3.25e-7;
+  s.schedule.earlyStopPatience = 4;
+  s.schedule.procrustesMinimumPoints = 12;
+  s.schedule.splitPlacement = 0;
+  s.schedule.splitOffset = 0.7;
+  s.schedule.relativeWeighting = 1.0 / 3.0;
+  s.schedule.driftFreeInitialization = false;
+  s.schedule.coverageSamples = 1234;
+  s.schedule.randomSeed = 99;
+  s.schedule.optimizer.armijo = 0.3;
+  s.schedule.optimizer.sufficientDecrease = false;
+  s.schedule.optimizer.maxStepTrials = 17;
+  s.schedule.optimizer.sampling.minSigma = 2e-5;
+  s.implicitDomain.narrowBand = 6.5;
+  s.implicitDomain.curvatureSmoothing = 1.5;
+  s.implicitDomain.firstParticleDirection = {0.0, 1.0, 0.5};
+  s.planes = {{}, {PlaneSpec{Vector3(1, 2, 3), Vector3(0, 0, 1)}}, {}, {}};
+  s.spheres = {{SphereSpec{Vector3(0.5, 0, 0), -2.5}}, {}, {}, {}};
+  s.fixedLandmarks = {{0, 3}, {2, 1}};
+  const std::string xml = optimizeParametersXml(s);
+  const OptimizeSettings r = optimizeSettingsFrom(parse(xml));
+  OptimizeSettings expect = s;
+  expect.parameterFile = r.parameterFile;
+  EXPECT_EQ(optimizeParametersXml(r), xml);
+  EXPECT_DOUBLE_EQ(r.schedule.relativeWeighting, 1.0 / 3.0);
+  EXPECT_EQ(r.fixedLandmarks, s.fixedLandmarks);
+  ASSERT_EQ(r.planes[1].size(), 1u);
+  EXPECT_NEAR((r.planes[1][0].normal - Vector3(0, 0, 1)).norm(), 0.0, 1e-15);
+}
+
+// PhaseSettings{} is the optimization phase of the default schedule (its term aside).
+TEST(OptimizeDefaults, PhaseSettingsDefaultsAreTheDefaultOptimizationPhase) {
+  ScheduleOptions o;
+  o.numberOfParticles = {16};
+  const PhaseSettings a;
+  const PhaseSettings b = optimizationPhase(o);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.weight, b.weight);
+  EXPECT_EQ(a.startRegularization, b.startRegularization);
+  EXPECT_EQ(a.endRegularization, b.endRegularization);
+  EXPECT_EQ(a.regularizationInterval, b.regularizationInterval);
+  EXPECT_EQ(a.criterion, b.criterion);
+  EXPECT_EQ(a.patience, b.patience);
+  EXPECT_EQ(a.procrustesInterval, b.procrustesInterval);
+  EXPECT_EQ(a.procrustes.scaling, b.procrustes.scaling);
+  EXPECT_EQ(a.procrustes.rotation, b.procrustes.rotation);
+  EXPECT_EQ(a.procrustes.translation, b.procrustes.translation);
+  EXPECT_EQ(a.procrustes.minimumPoints, b.procrustes.minimumPoints);
+  EXPECT_EQ(a.procrustes.tolerance, b.procrustes.tolerance);
+  EXPECT_EQ(a.procrustes.maxIterations, b.procrustes.maxIterations);
+  EXPECT_EQ(a.curvatureStrength, b.curvatureStrength);
+  EXPECT_EQ(a.driftFree, b.driftFree);
+  EXPECT_EQ(a.correspondence, nullptr);
+  ASSERT_NE(b.correspondence, nullptr);
+  EXPECT_EQ(b.correspondence->name(), "ensemble_entropy");
+}
+
+// Options set in C++ are checked against the table's ranges, with the XML reader's message.
+TEST(OptimizeDefaults, LibraryOptionsAreValidatedByTag) {
+  auto messageOf = [](const ScheduleOptions& o, int dps) {
+    try {
+      validateScheduleOptions(o, dps);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ScheduleOptions o;
+  o.numberOfParticles = {16};
+  EXPECT_EQ(messageOf(o, 1), "");
+  EXPECT_EQ(messageOf(o, 2), "<number_of_particles> has 1 entries but there are 2 domains per shape");
+  ScheduleOptions bad = o;
+  bad.optimizer.armijo = 2;
+  EXPECT_EQ(messageOf(bad, 1), "tag <armijo> value 2 is out of range (must be [0.0001, 0.99])");
+  bad = o;
+  bad.startingRegularization = 0;
+  EXPECT_NE(messageOf(bad, 1).find("tag <starting_regularization> value 0 is out of range"), std::string::npos);
+  bad = o;
+  bad.relativeWeighting = std::nan("");
+  EXPECT_EQ(messageOf(bad, 1), "tag <relative_weighting> value nan is not finite");
+  bad = o;
+  bad.numberOfParticles = {0};
+  EXPECT_NE(messageOf(bad, 1).find("tag <number_of_particles> value 0 is out of range"), std::string::npos);
+  bad = o;
+  bad.shapeModel = "median";
+  EXPECT_NE(messageOf(bad, 1).find("<shape_model> 'median' is not a shape model"), std::string::npos);
+  bad = o;
+  bad.optimizer.minTimeStep = 20;
+  EXPECT_EQ(messageOf(bad, 1), "<min_time_step> 20 exceeds <max_time_step> 10");
+  EXPECT_NE(errorOf(kMin + "<min_time_step>20</min_time_step>").find("<min_time_step> 20 exceeds <max_time_step> 10"),
+            std::string::npos);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "GeodesicSphereDomain.h"
 #include "pssm/Optimize/SurfaceEntropy.h"
 
 using namespace pssm;
@@ -106,26 +107,37 @@ TEST(SurfaceEntropy, CurvatureScaleIsClampedToOneAndOnePlusRho) {
   EXPECT_DOUBLE_EQ(curvatureScale(9.0, 2.0, 1.0, 1.0), 1.0);
 }
 
-namespace {
-// A distance plug-in returning the Euclidean offset (|o| = d holds) and counting its calls.
-class CountingDistance final : public IntrashapeDistance<3> {
-public:
-  PointD<3> offset(const PointD<3>& xi, const SamplingNeighbor<3>& nb) const override {
-    ++calls;
-    return xi - nb.position;
-  }
-  mutable int calls = 0;
-};
-}  // namespace
-
-TEST(SurfaceEntropy, IntrashapeDistancePlugsIn) {
+// A domain with its own distance: the entropy's pair offsets are the domain's, |o| = d, and the
+// gradient is the derivative of the energy in that distance (finite differences).
+TEST(SurfaceEntropy, GeodesicDomainDistanceGivesItsGradient) {
+  const test::GeodesicSphereDomain sphere(2.0);
   std::mt19937_64 rng(11);
-  auto nbs = randomNeighbors<3>(6, rng, false);
-  CountingDistance dist;
-  SurfaceEntropy<3> plain, plugged({}, &dist);
-  const PointD<3> x(0.2, -0.1, 0.3);
-  const auto a = plain.evaluate(x, nbs, 0.7), b = plugged.evaluate(x, nbs, 0.7);
-  EXPECT_EQ(dist.calls, 6);
-  EXPECT_NEAR(a.energy, b.energy, 1e-15);
-  EXPECT_NEAR((a.gradient - b.gradient).norm(), 0.0, 1e-15);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const PointD<3> x = sphere.project(PointD<3>(1.0, 0.4, 0.3));
+  std::vector<SamplingNeighbor<3>> nbs;
+  for (int j = 0; j < 6; ++j) {
+    SamplingNeighbor<3> nb;
+    nb.position = sphere.project(x + 0.8 * PointD<3>(u(rng), u(rng), u(rng)));
+    nb.index = j;
+    nbs.push_back(nb);
+  }
+  SurfaceEntropy<3> plain, geodesic({}, &sphere);
+  for (const auto& nb : nbs) {
+    EXPECT_NEAR(geodesic.offset(x, nb).norm(), sphere.distance(x, nb.position), 1e-12);
+    EXPECT_GT(sphere.distance(x, nb.position), (x - nb.position).norm());  // longer than the chord
+  }
+  const double sigma = 0.5;
+  const auto ev = geodesic.evaluate(x, nbs, sigma);
+  EXPECT_GT(std::abs(ev.energy - plain.evaluate(x, nbs, sigma).energy), 1e-6);  // the distance matters
+  const PointD<3> n = sphere.normal(x);
+  for (const PointD<3>& dir : {PointD<3>(n.cross(PointD<3>::UnitZ()).normalized()),
+                               PointD<3>(n.cross(n.cross(PointD<3>::UnitZ())).normalized())}) {
+    const double h = 1e-6;
+    const double fd = (geodesic.energy(x + h * dir, nbs, sigma) - geodesic.energy(x - h * dir, nbs, sigma)) / (2 * h);
+    EXPECT_NEAR(ev.gradient.dot(dir), fd, 1e-6 * std::max(1.0, std::abs(fd)));
+  }
+  // virtual particles (index -1) keep Euclidean offsets
+  SamplingNeighbor<3> virt = nbs.front();
+  virt.index = -1;
+  EXPECT_NEAR((geodesic.offset(x, virt) - (x - virt.position)).norm(), 0.0, 1e-15);
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <functional>
 
 #include "TestShapes.h"
 #include "pssm/Common/Exceptions.h"
@@ -208,4 +209,35 @@ TEST(ParticleSystem, TwoDimensionalSystem) {
   for (int i = 0; i < 24; ++i) EXPECT_LT(std::abs(d1.value(ps.localPosition(1, i))), 1e-4);
   ASSERT_TRUE(ps.alignProcrustes({}));
   EXPECT_EQ(ps.shapeMatrix().rows(), 48);
+}
+
+// Every index-taking method refuses an index out of range with InvalidArgument (exit 2 in the
+// tools), never std::out_of_range or a silent write past the end.
+TEST(ParticleSystem, OutOfRangeIndicesAreInvalidArguments) {
+  ParticleSystem<3> ps = sphereSystem({10, 10});
+  ps.initializeSingleParticle();
+  const PointD<3> x(10, 0, 0);
+  auto messageOf = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    } catch (const std::exception& e) {
+      return std::string("wrong exception type: ") + e.what();
+    }
+    return std::string("no exception");
+  };
+  EXPECT_EQ(messageOf([&] { ps.setLocalPosition(0, 1, x); }),
+            "particle system: particle 1 out of range in domain 0 (1 particles)");
+  EXPECT_EQ(messageOf([&] { ps.setLocalPosition(2, 0, x); }), "particle system: domain 2 out of range (2 domains)");
+  EXPECT_EQ(messageOf([&] { ps.setProcrustesTransform(2, TransformD<3>::Identity()); }),
+            "particle system: shape 2 out of range (2 shapes)");
+  EXPECT_EQ(messageOf([&] { ps.setPrefixTransform(-1, TransformD<3>::Identity()); }),
+            "particle system: shape -1 out of range (2 shapes)");
+  EXPECT_EQ(messageOf([&] { (void)ps.localToWorld(5); }), "particle system: shape 5 out of range (2 shapes)");
+  EXPECT_EQ(messageOf([&] { ps.setParticleFixed(7, 0, true); }),
+            "particle system: fixed particle's domain 7 out of range (2 domains)");
+  std::vector<Neighbor> nb;
+  EXPECT_EQ(messageOf([&] { ps.neighbors(0, 3, 1.0, nb); }),
+            "particle system: particle 3 out of range in domain 0 (1 particles)");
 }

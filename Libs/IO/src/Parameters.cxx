@@ -261,7 +261,7 @@ ParseIssue Parameters::issue(const std::string& key, const std::string& message)
   return ParseIssue{file_, line(key), key, message};
 }
 
-static std::string xmlEscape(const std::string& s) {
+std::string xmlEscape(const std::string& s) {
   std::string o;
   for (char c : s) {
     if (c == '<') o += "&lt;";

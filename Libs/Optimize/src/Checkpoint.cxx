@@ -105,6 +105,15 @@ void writeCheckpoint(const std::string& path, const CheckpointData& d) {
         w.vec(d.phaseSeconds);
         w.vec(d.phaseCoverage);
         w.vec(d.phaseCoverageMean);
+        w.i64(std::int64_t(d.fixedParticles.size()));
+        for (const auto& f : d.fixedParticles) {
+          w.i64(std::int64_t(f.size()));
+          for (int i : f) w.i64(i);
+        }
+        w.i64(std::int64_t(d.fixedDomains.size()));
+        for (int i : d.fixedDomains) w.i64(i);
+        w.i64(d.procrustesNotConverged);
+        w.str(d.procrustesNotConvergedPhase);
       },
       /*binary=*/true);
 }
@@ -148,6 +157,17 @@ CheckpointData readCheckpoint(const std::string& path) {
   if (in.peek() != std::char_traits<char>::eof()) {  // written since the coverage report
     d.phaseCoverage = r.vec();
     d.phaseCoverageMean = r.vec();
+  }
+  if (in.peek() != std::char_traits<char>::eof()) {  // written since fixed flags and statuses
+    d.fixedParticles.resize(std::size_t(r.count()));
+    for (auto& f : d.fixedParticles) {
+      f.resize(std::size_t(r.count()));
+      for (auto& i : f) i = int(r.i64());
+    }
+    d.fixedDomains.resize(std::size_t(r.count()));
+    for (auto& i : d.fixedDomains) i = int(r.i64());
+    d.procrustesNotConverged = long(r.i64());
+    d.procrustesNotConvergedPhase = r.str();
   }
   return d;
 }

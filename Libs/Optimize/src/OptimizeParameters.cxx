@@ -1,8 +1,11 @@
 #include "pssm/Optimize/OptimizeParameters.h"
+
+#include "pssm/Optimize/DomainRegistry.h"
 #include <Eigen/Geometry>
 
 #include <filesystem>
 #include <numeric>
+#include <type_traits>
 
 namespace pssm {
 
@@ -95,14 +98,22 @@ void addScheduleTags(ParameterTable& t) {
   t.add("recompute_regularization_interval", T::Int, "1", "alpha changes every this many iterations.").atLeast(1);
   t.add("save_init_splits", T::Bool, "1", "Write the particles after every split into output_dir/split<k>_<n>pts/.");
   t.add("checkpointing_interval", T::Int, "50", "Write a checkpoint every this many iterations (0 = never).").atLeast(0);
-  t.add("keep_checkpoints", T::Int, "0", "1: keep every checkpoint (checkpoint_<phase>_<iteration>.ckpt) too.").range(0, 1);
+  t.add("keep_checkpoints", T::Int, "0",
+        "1: also keep every checkpoint as output_dir/checkpoint_<iterations so far>.bin (checkpoint.bin is always "
+        "the latest).")
+      .range(0, 1);
   t.addIgnored("cotan_sigma_factor", T::Double, "Cotangent potential width factor.");
   t.addIgnored("normal_angle", T::Double, "Bad-particle angle (degrees).");
   t.addIgnored("report_bad_particles", T::Bool, "Report particles with flipped normals.");
   t.addIgnored("log_energy", T::Bool, "The energy log CSV is always written.");
   t.addIgnored("use_shape_statistics_after", T::Int, "v6 multiscale particle count.");
-  t.addIgnored("narrow_band", T::Double, "v6 narrow band; ParticleSSM samples the whole distance transform.");
-  t.add("domain_type", T::String, "image", "v6: domain kind; only 'image' (distance transforms) is implemented.");
+  t.add("narrow_band", T::Double, "4",
+        "v6: half-width, in voxels of the smallest spacing, of the band around the surface where particles may "
+        "be (|distance| < narrow_band * spacing); 0: the whole distance transform.")
+      .range(0, 1e6);
+  t.add("domain_type", T::String, "image",
+        "v6: what the <inputs> are; one of the registered domain types (pssm/Optimize/DomainRegistry.h): "
+        "'image' = distance transforms.");
   t.addIgnored("visualizer_enable", T::Bool, "v6 visualizer.");
   t.addIgnored("visualizer_wireframe", T::Bool, "v6 visualizer.");
   t.addIgnored("visualizer_screenshot_directory", T::String, "v6 visualizer.");
@@ -116,6 +127,79 @@ void addScheduleTags(ParameterTable& t) {
   t.addIgnored("norm_penalty_weighting", T::Double, "v1.4 normal penalty.");
   t.addIgnored("initial_norm_penalty_weighting", T::Double, "v1.4 normal penalty.");
   t.addIgnored("fixed_scales", T::DoubleList, "ShapeWorksShop fixed scales.");
+}
+
+// ParticleSSM's own options: what the reference system hard-codes (or leaves to internal
+// constants), open to a user who needs them. Their defaults are the ones every test and
+// measurement in docs/ uses.
+void addInternalTags(ParameterTable& t) {
+  t.add("shape_model", T::String, "mean",
+        "Model whose residuals the optimization phase's ensemble entropy measures; a registered name "
+        "(pssm/Optimize/ShapeModelRegistry.h): 'mean'.");
+  t.add("early_stop_patience", T::Int, "10",
+        "A phase stops early once init_criterion/opt_criterion held for more than this many consecutive iterations.")
+      .range(0, 1e9);
+  t.add("procrustes_minimum_points", T::Int, "10",
+        "Procrustes alignment waits until every shape has at least this many particles.")
+      .range(1, 1e9);
+  t.add("drift_free_initialization", T::Bool, "1",
+        "Under the initialization's mean energy, remove the ensemble's collective sliding from the correspondence "
+        "gradient (docs/algorithms/optimizer.md, 'Collective drift').");
+  t.add("coverage_samples", T::Int, "20000",
+        "Surface samples per domain for the coverage split and the coverage figure.")
+      .range(10, 1e8);
+  t.add("split_offset", T::Double, "1",
+        "split_placement 0: distance of a new particle from its parent, in voxels of the smallest spacing.")
+      .range(1e-6, 1e3);
+  t.add("neighborhood_to_sigma", T::Double, "3", "Neighbourhood radius of a particle, in kernel widths (sigma).")
+      .range(0.5, 100);
+  t.add("max_radius_factor", T::Double, "1",
+        "Largest neighbourhood radius, as a fraction of the domain's largest bounding-box extent.")
+      .range(1e-3, 100);
+  t.add("flat_cutoff", T::Double, "0.3",
+        "Neighbours whose normals differ by more than this (1 - cosine) get a reduced angular weight.")
+      .range(0, 2);
+  t.add("virtual_particle_weight", T::Double, "1",
+        "Weight of the virtual particles that make cutting planes and spheres repel.")
+      .range(0, 1e6);
+  t.add("sufficient_decrease", T::Bool, "1",
+        "Step control: 1 = unit-free steps accepted with an Armijo decrease; 0 = the reference system's rule "
+        "(docs/algorithms/optimizer.md, 'Step control').");
+  t.add("armijo", T::Double, "0.5", "c of the sufficient-decrease test E(x') - E(x) <= c g.(x' - x).")
+      .range(1e-4, 0.99);
+  t.add("backtrack_factor", T::Double, "0.5", "Time-step multiplier after a refused step (sufficient_decrease 1).")
+      .range(0.01, 0.99);
+  t.add("time_step_factor", T::Double, "1.1",
+        "Time-step growth after an accepted step (and shrink factor of the reference rule).")
+      .range(1.0001, 100);
+  t.add("max_step_trials", T::Int, "60", "Trial steps per particle and iteration before it stays.").range(1, 1e6);
+  t.add("max_time_step", T::Double, "10", "Ceiling of the dimensionless time step (sufficient_decrease 1).")
+      .range(1e-12, 1e12);
+  t.add("min_time_step", T::Double, "1e-6", "Floor of the dimensionless time step (sufficient_decrease 1).")
+      .range(1e-300, 1e12);
+  t.add("density_epsilon", T::Double, "1e-12",
+        "epsilon in the particle energy log(epsilon + density): keeps an isolated particle's energy finite.")
+      .range(1e-300, 1);
+  t.add("sigma_precision", T::Double, "1e-6",
+        "The kernel-width Newton iteration stops when sigma changes by less than this fraction.")
+      .range(1e-15, 0.5);
+  t.add("sigma_newton_iterations", T::Int, "30", "Most Newton iterations of the kernel-width estimate.")
+      .range(1, 1e4);
+  t.add("min_sigma", T::Double, "1e-4", "Smallest kernel width (physical units).").range(1e-300, 1e12);
+  t.add("max_move_factor", T::Double, "0.1",
+        "Largest step of a particle in one trial, in kernel widths (divided by the mean curvature scale).")
+      .range(1e-6, 10);
+  t.add("projection_tolerance", T::Double, "1e-5",
+        "Newton projection onto the surface stops when |distance| < this * the smallest spacing.")
+      .range(1e-14, 1);
+  t.add("projection_iterations", T::Int, "50", "Most Newton iterations of a projection onto the surface.")
+      .range(1, 1e4);
+  t.add("curvature_smoothing", T::Double, "2",
+        "Gaussian sigma, in voxels, of the field whose curvature drives adaptivity (0: the distance transform's own).")
+      .range(0, 100);
+  t.addNoDefault("first_particle_direction", T::DoubleList,
+                 "One direction (D numbers): the first particle goes to the zero-crossing voxel farthest along it. "
+                 "Not given: (1, ..., 1)/sqrt(D).");
 }
 
 void addConstraintTags(ParameterTable& t) {
@@ -203,11 +287,25 @@ void checkValues(const Parameters& p, std::vector<ParseIssue>& out) {
   if (p.getInt("pairwise_potential_type") == 1)
     out.push_back(p.issue("pairwise_potential_type",
                           "<pairwise_potential_type> 1 (modified cotangent) is not implemented; use 0 (Gaussian)"));
-  if (p.getString("domain_type") != "image")
+  if (!findDomainType(p.getString("domain_type")))
     out.push_back(p.issue("domain_type", "<domain_type> '" + p.getString("domain_type") +
-                                             "' is not implemented; only 'image' (distance transforms) is"));
+                                             "' is not a domain type (known: " + domainTypeNames() + ")"));
+  bool knownModel = false;
+  for (const auto& m : shapeModelTypes()) knownModel = knownModel || m.name == p.getString("shape_model");
+  if (!knownModel)
+    out.push_back(p.issue("shape_model", "<shape_model> '" + p.getString("shape_model") +
+                                             "' is not a shape model (known: " + shapeModelNames() + ")"));
+  if (p.has("first_particle_direction")) {
+    double n2 = 0;
+    for (double v : p.getDoubleList("first_particle_direction")) n2 += v * v;
+    if (!(n2 > 0))
+      out.push_back(p.issue("first_particle_direction", "<first_particle_direction> must not be the zero vector"));
+  }
   if (p.getInt("adaptivity_mode") == 2)
     out.push_back(p.issue("adaptivity_mode", "<adaptivity_mode> 2 (qualifier) is not implemented; use 0, 1 or 3"));
+  if (p.getDouble("min_time_step") > p.getDouble("max_time_step"))
+    out.push_back(p.issue("min_time_step", "<min_time_step> " + formatDouble(p.getDouble("min_time_step")) +
+                                               " exceeds <max_time_step> " + formatDouble(p.getDouble("max_time_step"))));
   if (p.getInt("optimization_iterations_completed") > p.getInt("optimization_iterations"))
     out.push_back(p.issue("optimization_iterations_completed",
                           "<optimization_iterations_completed> exceeds <optimization_iterations>"));
@@ -220,6 +318,7 @@ ParameterTable buildTable() {
   addIoTags(t);
   addScheduleTags(t);
   addConstraintTags(t);
+  addInternalTags(t);
   t.addCheck(checkLists);
   t.addCheck(checkValues);
   return t;
@@ -239,7 +338,6 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   s.inputs = p.getPathList("inputs");
   if (p.has("point_files")) s.pointFiles = p.getPathList("point_files");
   s.domainsPerShape = p.getInt("domains_per_shape");
-  s.numberOfParticles = p.getIntList("number_of_particles");
   s.transformFile = p.getPath("transform_file");
   s.prefixTransformFile = p.getPath("prefix_transform_file");
   s.outputDir = p.getPath("output_dir");
@@ -249,26 +347,59 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   s.saveInitSplits = p.getBool("save_init_splits");
   s.checkpointingInterval = p.getInt("checkpointing_interval");
   s.keepCheckpoints = p.getInt("keep_checkpoints");
-  s.processingMode = p.getInt("processing_mode");
-  s.adaptivityMode = p.getInt("adaptivity_mode");
-  s.adaptivityStrength = p.getDouble("adaptivity_strength");
-  s.optimizationIterations = p.getInt("optimization_iterations");
-  s.optimizationIterationsCompleted = p.getInt("optimization_iterations_completed");
-  s.iterationsPerSplit = p.getInt("iterations_per_split");
-  s.initCriterion = p.getDouble("init_criterion");
-  s.optCriterion = p.getDouble("opt_criterion");
-  s.useShapeStatisticsInInit = p.getBool("use_shape_statistics_in_init");
-  s.procrustesInterval = p.getInt("procrustes_interval");
-  s.procrustesScaling = p.getBool("procrustes_scaling");
-  s.procrustesRotationTranslation = p.getBool("procrustes_rotation_translation");
-  s.initialAlignment = p.getBool("initial_alignment");
-  s.splitPlacement = p.getInt("split_placement");
-  s.relativeWeighting = p.getDouble("relative_weighting");
-  s.initialRelativeWeighting = p.getDouble("initial_relative_weighting");
-  s.startingRegularization = p.getDouble("starting_regularization");
-  s.endingRegularization = p.getDouble("ending_regularization");
-  s.recomputeRegularizationInterval = p.getInt("recompute_regularization_interval");
-  s.randomSeed = static_cast<unsigned long long>(p.getInt("random_seed"));
+  s.domainType = p.getString("domain_type");
+  ImplicitDomainOptions& im = s.implicitDomain;
+  im.narrowBand = p.getDouble("narrow_band");
+  im.projectionTolerance = p.getDouble("projection_tolerance");
+  im.maxNewtonIterations = p.getInt("projection_iterations");
+  im.curvatureSmoothing = p.getDouble("curvature_smoothing");
+  if (p.has("first_particle_direction")) im.firstParticleDirection = p.getDoubleList("first_particle_direction");
+  ScheduleOptions& o = s.schedule;
+  o.numberOfParticles = p.getIntList("number_of_particles");
+  o.processingMode = p.getInt("processing_mode");
+  o.adaptivityMode = p.getInt("adaptivity_mode");
+  o.adaptivityStrength = p.getDouble("adaptivity_strength");
+  o.optimizationIterations = p.getInt("optimization_iterations");
+  o.optimizationIterationsCompleted = p.getInt("optimization_iterations_completed");
+  o.iterationsPerSplit = p.getInt("iterations_per_split");
+  o.initCriterion = p.getDouble("init_criterion");
+  o.optCriterion = p.getDouble("opt_criterion");
+  o.earlyStopPatience = p.getInt("early_stop_patience");
+  o.useShapeStatisticsInInit = p.getBool("use_shape_statistics_in_init");
+  o.procrustesInterval = p.getInt("procrustes_interval");
+  o.procrustesScaling = p.getBool("procrustes_scaling");
+  o.procrustesRotationTranslation = p.getBool("procrustes_rotation_translation");
+  o.procrustesMinimumPoints = p.getInt("procrustes_minimum_points");
+  o.initialAlignment = p.getBool("initial_alignment");
+  o.splitPlacement = p.getInt("split_placement");
+  o.splitOffset = p.getDouble("split_offset");
+  o.relativeWeighting = p.getDouble("relative_weighting");
+  o.initialRelativeWeighting = p.getDouble("initial_relative_weighting");
+  o.startingRegularization = p.getDouble("starting_regularization");
+  o.endingRegularization = p.getDouble("ending_regularization");
+  o.recomputeRegularizationInterval = p.getInt("recompute_regularization_interval");
+  o.driftFreeInitialization = p.getBool("drift_free_initialization");
+  o.randomSeed = static_cast<unsigned long long>(p.getInt("random_seed"));
+  o.coverageSamples = p.getInt("coverage_samples");
+  o.shapeModel = p.getString("shape_model");
+  OptimizerOptions& oo = o.optimizer;
+  oo.neighborhoodToSigma = p.getDouble("neighborhood_to_sigma");
+  oo.maxRadiusFactor = p.getDouble("max_radius_factor");
+  oo.flatCutoff = p.getDouble("flat_cutoff");
+  oo.virtualParticleWeight = p.getDouble("virtual_particle_weight");
+  oo.timeStepFactor = p.getDouble("time_step_factor");
+  oo.maxStepTrials = p.getInt("max_step_trials");
+  oo.sufficientDecrease = p.getBool("sufficient_decrease");
+  oo.armijo = p.getDouble("armijo");
+  oo.backtrackFactor = p.getDouble("backtrack_factor");
+  oo.maxTimeStep = p.getDouble("max_time_step");
+  oo.minTimeStep = p.getDouble("min_time_step");
+  SurfaceEntropyOptions& so = oo.sampling;
+  so.densityEpsilon = p.getDouble("density_epsilon");
+  so.sigmaPrecision = p.getDouble("sigma_precision");
+  so.maxNewtonIterations = p.getInt("sigma_newton_iterations");
+  so.minSigma = p.getDouble("min_sigma");
+  so.maxMoveFactor = p.getDouble("max_move_factor");
 
   const size_t nIn = s.inputs.size();
   s.planes.assign(nIn, {});
@@ -301,6 +432,148 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   }
   if (p.has("fixed_domains")) s.fixedDomains = p.getIntList("fixed_domains");
   return s;
+}
+
+}  // namespace pssm
+
+namespace pssm {
+
+namespace {
+struct XmlOut {
+  std::string text;
+  void tag(const std::string& k, const std::string& v) { text += "<" + k + ">" + xmlEscape(v) + "</" + k + ">\n"; }
+  void num(const std::string& k, double v) { tag(k, formatDouble17(v)); }
+  void integer(const std::string& k, long long v) { tag(k, std::to_string(v)); }
+  void flag(const std::string& k, bool v) { tag(k, v ? "1" : "0"); }
+  template <class T>
+  void list(const std::string& k, const std::vector<T>& v) {
+    std::string s;
+    for (const auto& x : v) {
+      if (!s.empty()) s += " ";
+      if constexpr (std::is_floating_point_v<T>) s += formatDouble17(x);
+      else s += std::to_string(x);
+    }
+    tag(k, s);
+  }
+  void paths(const std::string& k, const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += "\n" + x;
+    tag(k, s.empty() ? s : s + "\n");
+  }
+};
+}  // namespace
+
+std::string optimizeParametersXml(const OptimizeSettings& s) {
+  XmlOut x;
+  x.text = "<?xml version=\"1.0\" ?>\n<!-- ParticleSSM optimize parameters (optimizeParametersXml) -->\n";
+  const ScheduleOptions& o = s.schedule;
+  const OptimizerOptions& oo = o.optimizer;
+  const SurfaceEntropyOptions& so = oo.sampling;
+  const ImplicitDomainOptions& im = s.implicitDomain;
+  x.integer("domains_per_shape", s.domainsPerShape);
+  x.list("number_of_particles", o.numberOfParticles);
+  x.paths("inputs", s.inputs);
+  if (!s.pointFiles.empty()) x.paths("point_files", s.pointFiles);
+  x.tag("transform_file", s.transformFile);
+  x.tag("prefix_transform_file", s.prefixTransformFile);
+  x.tag("output_dir", s.outputDir);
+  x.tag("output_transform_file", s.outputTransformFile);
+  x.tag("output_points_prefix", s.outputPointsPrefix);
+  x.integer("random_seed", (long long)o.randomSeed);
+  x.integer("processing_mode", o.processingMode);
+  x.integer("adaptivity_mode", o.adaptivityMode);
+  x.num("adaptivity_strength", o.adaptivityStrength);
+  x.integer("pairwise_potential_type", 0);
+  x.integer("optimization_iterations", o.optimizationIterations);
+  x.integer("optimization_iterations_completed", o.optimizationIterationsCompleted);
+  x.integer("iterations_per_split", o.iterationsPerSplit);
+  x.num("init_criterion", o.initCriterion);
+  x.num("opt_criterion", o.optCriterion);
+  x.flag("use_shape_statistics_in_init", o.useShapeStatisticsInInit);
+  x.integer("procrustes_interval", o.procrustesInterval);
+  x.flag("procrustes_scaling", o.procrustesScaling);
+  x.flag("procrustes_rotation_translation", o.procrustesRotationTranslation);
+  x.integer("split_placement", o.splitPlacement);
+  x.flag("initial_alignment", o.initialAlignment);
+  x.num("relative_weighting", o.relativeWeighting);
+  x.num("initial_relative_weighting", o.initialRelativeWeighting);
+  x.num("starting_regularization", o.startingRegularization);
+  x.num("ending_regularization", o.endingRegularization);
+  x.integer("recompute_regularization_interval", o.recomputeRegularizationInterval);
+  x.flag("save_init_splits", s.saveInitSplits);
+  x.integer("checkpointing_interval", s.checkpointingInterval);
+  x.integer("keep_checkpoints", s.keepCheckpoints);
+  x.num("narrow_band", im.narrowBand);
+  x.tag("domain_type", s.domainType);
+  // constraints
+  bool anyPlane = false, anySphere = false;
+  std::vector<int> planeCounts, sphereCounts;
+  std::vector<double> planes, radii, centers;
+  for (std::size_t d = 0; d < s.planes.size(); ++d) {
+    planeCounts.push_back(int(s.planes[d].size()));
+    for (const auto& pl : s.planes[d]) {
+      anyPlane = true;
+      const Vector3 n = pl.normal.normalized();
+      const Vector3 u = (std::abs(n.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY()).cross(n).normalized();
+      const Vector3 v = n.cross(u);  // u x v = n
+      for (const Vector3& q : {pl.point, Vector3(pl.point + u), Vector3(pl.point + v)})
+        for (int k = 0; k < 3; ++k) planes.push_back(q[k]);
+    }
+  }
+  for (std::size_t d = 0; d < s.spheres.size(); ++d) {
+    sphereCounts.push_back(int(s.spheres[d].size()));
+    for (const auto& sp : s.spheres[d]) {
+      anySphere = true;
+      radii.push_back(sp.radius);
+      for (int k = 0; k < 3; ++k) centers.push_back(sp.center[k]);
+    }
+  }
+  if (anyPlane) {
+    x.list("num_planes_per_input", planeCounts);
+    x.list("cutting_planes", planes);
+  }
+  if (anySphere) {
+    x.list("spheres_per_domain", sphereCounts);
+    x.list("sphere_radii", radii);
+    x.list("sphere_centers", centers);
+  }
+  if (!s.fixedLandmarks.empty()) {
+    std::vector<int> v;
+    for (const auto& [dom, i] : s.fixedLandmarks) {
+      v.push_back(dom);
+      v.push_back(i);
+    }
+    x.list("fixed_landmarks", v);
+  }
+  if (!s.fixedDomains.empty()) x.list("fixed_domains", s.fixedDomains);
+  // ParticleSSM's own options
+  x.tag("shape_model", o.shapeModel);
+  x.integer("early_stop_patience", o.earlyStopPatience);
+  x.integer("procrustes_minimum_points", o.procrustesMinimumPoints);
+  x.flag("drift_free_initialization", o.driftFreeInitialization);
+  x.integer("coverage_samples", o.coverageSamples);
+  x.num("split_offset", o.splitOffset);
+  x.num("neighborhood_to_sigma", oo.neighborhoodToSigma);
+  x.num("max_radius_factor", oo.maxRadiusFactor);
+  x.num("flat_cutoff", oo.flatCutoff);
+  x.num("virtual_particle_weight", oo.virtualParticleWeight);
+  x.flag("sufficient_decrease", oo.sufficientDecrease);
+  x.num("armijo", oo.armijo);
+  x.num("backtrack_factor", oo.backtrackFactor);
+  x.num("time_step_factor", oo.timeStepFactor);
+  x.integer("max_step_trials", oo.maxStepTrials);
+  x.num("max_time_step", oo.maxTimeStep);
+  x.num("min_time_step", oo.minTimeStep);
+  x.num("density_epsilon", so.densityEpsilon);
+  x.num("sigma_precision", so.sigmaPrecision);
+  x.integer("sigma_newton_iterations", so.maxNewtonIterations);
+  x.num("min_sigma", so.minSigma);
+  x.num("max_move_factor", so.maxMoveFactor);
+  x.num("projection_tolerance", im.projectionTolerance);
+  x.integer("projection_iterations", im.maxNewtonIterations);
+  x.num("curvature_smoothing", im.curvatureSmoothing);
+  if (!im.firstParticleDirection.empty()) x.list("first_particle_direction", im.firstParticleDirection);
+  return x.text;
 }
 
 }  // namespace pssm

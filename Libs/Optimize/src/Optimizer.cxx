@@ -11,15 +11,9 @@ namespace pssm {
 template <unsigned D>
 Optimizer<D>::Optimizer(ParticleSystem<D>& system, OptimizerOptions options,
                         typename FeatureShapeMatrix<D>::FeatureList features)
-    : system_(system), options_(options), features_(std::move(features)),
-      distances_(std::size_t(system.numDomains()), nullptr) {
+    : system_(system), options_(options), features_(std::move(features)) {
   options_.sampling.kernelDimension = double(D);
   ensureStateSizes();
-}
-
-template <unsigned D>
-void Optimizer<D>::setIntrashapeDistance(int dom, const IntrashapeDistance<D>* distance) {
-  distances_.at(std::size_t(dom)) = distance;
 }
 
 template <unsigned D>
@@ -82,7 +76,11 @@ void Optimizer<D>::startPhase(const PhaseSettings& phase) {
 
 template <unsigned D>
 void Optimizer<D>::beforeIteration(const PhaseSettings& phase, int t, IterationRecord& rec) {
-  if (phase.procrustesInterval > 0 && t % phase.procrustesInterval == 0) system_.alignProcrustes(phase.procrustes);
+  if (phase.procrustesInterval > 0 && t % phase.procrustesInterval == 0) {
+    const ProcrustesStatus st = system_.alignProcrustes(phase.procrustes);
+    rec.procrustesRan = st.aligned;
+    rec.procrustesConverged = !st.aligned || st.converged;
+  }
   const int nd = system_.numDomains();
   corrGradient_.resize(std::size_t(nd));
   corrModel_.resize(std::size_t(nd));
@@ -171,7 +169,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
     const double rMax = maxRadius(dom), spacing = domain.spacing();
     SurfaceEntropyOptions so = options_.sampling;
     so.maxSigma = rMax / options_.neighborhoodToSigma;
-    const SurfaceEntropy<D> entropy(so, distances_[std::size_t(dom)]);
+    const SurfaceEntropy<D> entropy(so, &domain);
     const bool curv = phase.curvatureStrength > 0;
     const double lo = state_.curvatureLow[std::size_t(dom)], hi = state_.curvatureHigh[std::size_t(dom)];
     // per-particle caches for this sweep (updated when a particle moves)
@@ -366,7 +364,7 @@ int Optimizer<D>::run(const PhaseSettings& phase, const Observer& observer) {
     }
     state_.previousEnergy = rec.totalEnergy;
     state_.havePreviousEnergy = true;
-    rec.converged = state_.saturation > 10;
+    rec.converged = state_.saturation > phase.patience;
     ++state_.iteration;
     ++done;
     if (rec.converged) state_.iteration = phase.iterations;

@@ -36,6 +36,22 @@ void ParticleSystem<D>::checkDomain(int dom) const {
 }
 
 template <unsigned D>
+void ParticleSystem<D>::checkShape(int shape) const {
+  if (shape < 0 || shape >= numShapes_)
+    throw InvalidArgument("particle system: shape " + std::to_string(shape) + " out of range (" +
+                          std::to_string(numShapes_) + " shapes)");
+}
+
+template <unsigned D>
+void ParticleSystem<D>::checkParticle(int dom, int i) const {
+  checkDomain(dom);
+  if (i < 0 || i >= counts_[std::size_t(typeOf(dom))])
+    throw InvalidArgument("particle system: particle " + std::to_string(i) + " out of range in domain " +
+                          std::to_string(dom) + " (" + std::to_string(counts_[std::size_t(typeOf(dom))]) +
+                          " particles)");
+}
+
+template <unsigned D>
 void ParticleSystem<D>::setDomain(int dom, std::shared_ptr<const SurfaceDomain<D>> domain) {
   if (dom < 0 || dom >= numDomains() || !domain)
     throw InvalidArgument("particle system: invalid domain " + std::to_string(dom));
@@ -126,6 +142,7 @@ void ParticleSystem<D>::setAllLocalPositions(const std::vector<Positions>& perDo
 
 template <unsigned D>
 void ParticleSystem<D>::setLocalPosition(int dom, int i, const Point& x) {
+  checkParticle(dom, i);
   local_[std::size_t(dom)].row(i) = x.transpose();
   grids_[std::size_t(dom)].update(i, x);
 }
@@ -145,7 +162,10 @@ PositionsD<D> ParticleSystem<D>::worldPositions(int dom) const {
 
 template <unsigned D>
 void ParticleSystem<D>::setParticleFixed(int dom, int i, bool fixed) {
-  auto& f = fixed_.at(std::size_t(dom));
+  if (dom < 0 || dom >= numDomains())
+    throw InvalidArgument("particle system: fixed particle's domain " + std::to_string(dom) + " out of range (" +
+                          std::to_string(numDomains()) + " domains)");
+  auto& f = fixed_[std::size_t(dom)];
   if (i < 0 || std::size_t(i) >= f.size())
     throw InvalidArgument("particle system: fixed particle " + std::to_string(i) +
                           " out of range in domain " + std::to_string(dom) + " (" +
@@ -168,19 +188,22 @@ void ParticleSystem<D>::setDomainFixed(int dom, bool fixed) {
 
 template <unsigned D>
 void ParticleSystem<D>::setProcrustesTransform(int shape, const Transform& T) {
-  procrustes_.at(std::size_t(shape)) = T;
+  checkShape(shape);
+  procrustes_[std::size_t(shape)] = T;
   localToWorld_[std::size_t(shape)] = T * prefix_[std::size_t(shape)];
 }
 
 template <unsigned D>
 void ParticleSystem<D>::setPrefixTransform(int shape, const Transform& T) {
-  prefix_.at(std::size_t(shape)) = T;
+  checkShape(shape);
+  prefix_[std::size_t(shape)] = T;
   localToWorld_[std::size_t(shape)] = procrustes_[std::size_t(shape)] * T;
 }
 
 template <unsigned D>
 TransformD<D> ParticleSystem<D>::localToWorld(int shape) const {
-  return localToWorld_.at(std::size_t(shape));
+  checkShape(shape);
+  return localToWorld_[std::size_t(shape)];
 }
 
 template <unsigned D>
@@ -189,9 +212,9 @@ PointD<D> ParticleSystem<D>::worldGradientToLocal(int shape, const Point& g) con
 }
 
 template <unsigned D>
-bool ParticleSystem<D>::alignProcrustes(const ProcrustesOptions& options) {
+ProcrustesStatus ParticleSystem<D>::alignProcrustes(const ProcrustesOptions& options) {
   const int n = particlesPerShape();
-  if (n < std::max(options.minimumPoints, 1)) return false;
+  if (n < std::max(options.minimumPoints, 1)) return {};
   std::vector<PointMatrix> shapes(std::size_t(numShapes_), PointMatrix(n, int(D)));
   for (int s = 0; s < numShapes_; ++s) {
     int row = 0;
@@ -206,28 +229,27 @@ bool ParticleSystem<D>::alignProcrustes(const ProcrustesOptions& options) {
   const ProcrustesResult r = generalizedProcrustes(shapes, options);
   for (int s = 0; s < numShapes_; ++s)
     setProcrustesTransform(s, Transform(r.transforms[std::size_t(s)].homogeneous()));
-  return true;
+  ProcrustesStatus st;
+  st.aligned = true;
+  st.converged = r.converged;
+  st.iterations = r.iterations;
+  return st;
 }
 
 template <unsigned D>
 void ParticleSystem<D>::neighbors(int dom, int i, double radius, std::vector<Neighbor>& out) const {
+  checkParticle(dom, i);
   grids_[std::size_t(dom)].query(localPosition(dom, i), radius, i, out);
+  const auto& domain = *domains_[std::size_t(dom)];
+  if (!domain.euclidean()) domain.refineNeighbors(localPosition(dom, i), radius, local_[std::size_t(dom)], out);
 }
 
 template <unsigned D>
 void ParticleSystem<D>::neighbors(int dom, int i, double radius, std::vector<Neighbor>& out) {
+  checkParticle(dom, i);
   grids_[std::size_t(dom)].queryAdapting(localPosition(dom, i), radius, i, out);
-}
-
-template <unsigned D>
-void ParticleSystem<D>::neighborsOf(int dom, const Point& x, double radius, int exclude,
-                                    std::vector<Neighbor>& out) const {
-  grids_[std::size_t(dom)].query(x, radius, exclude, out);
-}
-
-template <unsigned D>
-void ParticleSystem<D>::setNeighborhoodCellSize(int dom, double cellSize) {
-  grids_.at(std::size_t(dom)).setCellSize(cellSize);
+  const auto& domain = *domains_[std::size_t(dom)];
+  if (!domain.euclidean()) domain.refineNeighbors(localPosition(dom, i), radius, local_[std::size_t(dom)], out);
 }
 
 template <unsigned D>

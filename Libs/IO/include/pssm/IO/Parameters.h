@@ -91,5 +91,7 @@ bool parseDoubleStrict(const std::string& s, double& out);
 std::string formatDouble(double v);
 /// 17 significant digits (tables meant for other tools).
 std::string formatDouble17(double v);
+/// Text as XML element content (&, <, > escaped).
+std::string xmlEscape(const std::string& s);
 
 }  // namespace pssm

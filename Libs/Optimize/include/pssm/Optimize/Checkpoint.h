@@ -3,7 +3,7 @@
 // positions, sigma caches, time steps and their bounds, curvature ranges, the energy history of
 // the convergence test, the phase and iteration (which fix alpha and the split schedule; split
 // directions depend only on the seed and indices), the Procrustes transforms and the energy
-// log so far. Binary, little-endian doubles bit-exact; written atomically.
+// log so far, the fixed particles and domains, the convergence failures so far. Binary, little-endian doubles bit-exact; written atomically.
 #include <string>
 #include <vector>
 
@@ -26,6 +26,10 @@ struct CheckpointData {
   std::vector<std::string> logRows;
   std::vector<double> phaseSeconds;
   std::vector<double> phaseCoverage, phaseCoverageMean;  ///< per phase done (coverage at its end)
+  std::vector<std::vector<int>> fixedParticles;  ///< per domain: indices of fixed particles
+  std::vector<int> fixedDomains;                 ///< fixed domain indices
+  long procrustesNotConverged = 0;               ///< alignments that did not converge so far
+  std::string procrustesNotConvergedPhase;       ///< the phase of the first
 };
 
 void writeCheckpoint(const std::string& path, const CheckpointData& data);

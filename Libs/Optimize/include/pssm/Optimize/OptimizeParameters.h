@@ -1,12 +1,17 @@
 #pragma once
 // The "optimize" parameter table (pssm-initialize, pssm-optimize) and the typed settings
 // resolved from it. Tags and defaults are the reference system's v5.2 reader's (v6 and v1.4
-// tags are accepted with the same meaning); the table is the only place a default lives.
+// tags are accepted with the same meaning), plus ParticleSSM's own options (the optimizer's
+// internal ones included). The table's defaults are the structs' defaults: OptimizeDefaultsTest
+// compares every field of OptimizeSettings, ScheduleOptions, OptimizerOptions,
+// SurfaceEntropyOptions and ImplicitDomainOptions with the table.
 #include <string>
 #include <vector>
 
 #include "pssm/Common/Types.h"
 #include "pssm/IO/Parameters.h"
+#include "pssm/Optimize/Schedule.h"
+#include "pssm/Particles/ImplicitSurfaceDomain.h"
 
 namespace pssm {
 
@@ -24,40 +29,25 @@ struct SphereSpec {
   double radius = 1.0;
 };
 
-/// Everything the setup, schedule and optimizer need, resolved and checked.
+/// Everything the file layer (OptimizeRun.h) needs: the files, the domain kind, and the
+/// schedule's plain options (Schedule.h), resolved and checked.
 struct OptimizeSettings {
   std::string parameterFile;
   // inputs
-  std::vector<std::string> inputs;       ///< distance transforms, shape-major (domains_per_shape per shape)
+  std::vector<std::string> inputs;       ///< domain files, shape-major (domains_per_shape per shape)
   std::vector<std::string> pointFiles;   ///< initial local particles per domain (empty = split)
   int domainsPerShape = 1;
-  std::vector<int> numberOfParticles;    ///< per domain of a shape
   std::string transformFile, prefixTransformFile;
+  std::string domainType = "image";      ///< DomainRegistry.h name
+  ImplicitDomainOptions implicitDomain;  ///< options of "image" domains
   // outputs
   std::string outputDir;
-  std::string outputTransformFile;
+  std::string outputTransformFile = "transform";
   std::string outputPointsPrefix;        ///< v1.4: also write <prefix>.<i>.lpts/.wpts
   bool saveInitSplits = true;
   int checkpointingInterval = 50;
   int keepCheckpoints = 0;
-  // schedule
-  int processingMode = 3;
-  int adaptivityMode = 0;
-  double adaptivityStrength = 0.0;
-  int optimizationIterations = 2000;
-  int optimizationIterationsCompleted = 0;
-  int iterationsPerSplit = 1000;
-  double initCriterion = 1e-6, optCriterion = 1e-6;
-  bool useShapeStatisticsInInit = false;
-  int procrustesInterval = 3;
-  bool procrustesScaling = true;
-  bool procrustesRotationTranslation = true;
-  bool initialAlignment = false;
-  int splitPlacement = 1;  ///< 0: consensus split next to the parent, 1: coverage split
-  double relativeWeighting = 1.0, initialRelativeWeighting = 0.05;
-  double startingRegularization = 1000.0, endingRegularization = 1.0;
-  int recomputeRegularizationInterval = 1;
-  unsigned long long randomSeed = 1;
+  ScheduleOptions schedule;
   // constraints, per domain (index = shape * domainsPerShape + k)
   std::vector<std::vector<PlaneSpec>> planes;
   std::vector<std::vector<SphereSpec>> spheres;
@@ -70,5 +60,10 @@ struct OptimizeSettings {
 
 /// Typed settings from validated parameters (the table's checks have already run).
 OptimizeSettings optimizeSettingsFrom(const Parameters& params);
+
+/// The inverse: a parameter file (every acted-on tag, doubles to the last digit) that
+/// optimizeSettingsFrom reads back to `settings` (cutting planes: to rounding, as point + two
+/// tangent points). A library user writes it to rerun the same settings with pssm-optimize.
+std::string optimizeParametersXml(const OptimizeSettings& settings);
 
 }  // namespace pssm

@@ -1,8 +1,9 @@
 #pragma once
-// The whole optimizer run of pssm-initialize / pssm-optimize from resolved settings:
-// setup (domains from distance transforms, constraints, transforms, initial particles) ->
-// schedule (split rounds, adaptivity, optimization; notes §1.3, §4.10) -> optimizer ->
-// outputs in output_dir. Resumable from its checkpoint. Library code: no stdout, no exit.
+// The file layer of pssm-initialize / pssm-optimize over the public Schedule (Schedule.h):
+// setup (domains from the input files through DomainRegistry, constraints, transforms, initial
+// particles, fixed landmarks) -> Schedule::run -> outputs in output_dir (particles, transforms,
+// energy log, JSON summary, checkpoints). Resumable from its checkpoint. Library code: no
+// stdout, no exit.
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct RunSummary {
   double finalCoverage = 0;   ///< worst domain's coverage of the final particles
   int finalCoverageDomain = -1;
   bool interrupted = false;  ///< stopAfterIterations reached
+  std::vector<ConvergenceIssue> notConverged;  ///< solver statuses that did not hold
   std::vector<std::string> localFiles, worldFiles;
 };
 

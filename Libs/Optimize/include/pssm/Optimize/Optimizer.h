@@ -22,22 +22,33 @@
 namespace pssm {
 
 /// One phase (a split round, adaptivity, optimization): what the iterations of run() use.
+/// The defaults are those of the optimization phase of the default schedule
+/// (optimizationPhase(ScheduleOptions{}) in Schedule.h; a test compares them), except that
+/// `correspondence` is null: a phase built by hand samples only until a term is given.
 struct PhaseSettings {
   std::string name = "optimize";
-  int iterations = 0;                    ///< iterations of the phase (t = 0 .. iterations-1)
+  int iterations = 2000;                 ///< iterations of the phase (t = 0 .. iterations-1)
   double weight = 1.0;                   ///< w in gradient = sampling + w * correspondence
   std::shared_ptr<ShapeSpaceTerm> correspondence;  ///< null: sampling only
   double startRegularization = 1000, endRegularization = 1;  ///< alpha schedule (regularizationAt)
   int regularizationInterval = 1;
   /// early stop: relative energy change < criterion and mean move < sqrt(criterion) mean sigma,
-  /// both for more than 10 consecutive iterations
-  double criterion = 0;
-  int procrustesInterval = 0;            ///< 0: never
-  ProcrustesOptions procrustes;
+  /// both for more than `patience` consecutive iterations (criterion 0: never)
+  double criterion = 1e-6;
+  int patience = 10;
+  int procrustesInterval = 3;            ///< 0: never
+  ProcrustesOptions procrustes = defaultPhaseProcrustes();
   double curvatureStrength = 0;          ///< rho of the curvature scaling (0: off)
   /// Remove the ensemble's collective tangential drift from the correspondence gradient
   /// (Optimizer::removeCollectiveDrift): the term then only changes particles relative to each other.
-  bool driftFree = true;
+  bool driftFree = false;
+
+  /// Procrustes as the schedule runs it: similarity, and only from 10 particles per shape on.
+  static ProcrustesOptions defaultPhaseProcrustes() {
+    ProcrustesOptions p;
+    p.minimumPoints = 10;
+    return p;
+  }
 };
 
 /// Everything the optimizer carries between iterations (checkpointed for --resume).
@@ -62,6 +73,8 @@ struct IterationRecord {
   double alpha = 0;                 ///< regularization used (0 when the term has none)
   double meanStep = 0;              ///< mean length of the accepted moves
   long rejected = 0;                ///< moves the domain refused (constraints, bounds, projection)
+  bool procrustesRan = false;       ///< Procrustes aligned the shapes before this iteration
+  bool procrustesConverged = true;  ///< ... and its iteration converged
   bool converged = false;           ///< the early-stop criterion fired after this iteration
 };
 
@@ -87,9 +100,6 @@ public:
 
   Optimizer(ParticleSystem<D>& system, OptimizerOptions options = {},
             typename FeatureShapeMatrix<D>::FeatureList features = {});
-
-  /// Geodesic or other intrashape distance for a domain (null: Euclidean). Not owned.
-  void setIntrashapeDistance(int dom, const IntrashapeDistance<D>* distance);
 
   /// Reset the per-phase state (time steps 1, sigma kept) for the current particle counts and
   /// the curvature range of the current positions. Call before a phase (not when resuming).
@@ -119,7 +129,6 @@ private:
   ParticleSystem<D>& system_;
   OptimizerOptions options_;
   FeatureShapeMatrix<D> features_;
-  std::vector<const IntrashapeDistance<D>*> distances_;
   OptimizerState state_;
   // correspondence of the current iteration, per domain, per particle
   std::vector<std::vector<PointD<D>>> corrGradient_;

@@ -9,11 +9,13 @@
 // with w_j the angular (or virtual-particle) weight, k_j the curvature scale of the pair and
 // sigma_i held fixed during the particle's update (the density "lags", dissertation eq. 2.5).
 // Minimising E_i over x spreads the particles: it is the particle's share of the negative
-// entropy. Euclidean distance by default; a geodesic distance plugs in through IntrashapeDistance.
+// entropy. Euclidean distance by default; a domain with its own (geodesic) distance supplies the
+// pair offsets (SurfaceDomain::distanceOffset).
 #include <limits>
 #include <vector>
 
 #include "pssm/Particles/Geometry.h"
+#include "pssm/Particles/SurfaceDomain.h"
 
 namespace pssm {
 
@@ -24,15 +26,6 @@ struct SamplingNeighbor {
   double weight = 1.0;  ///< angular weight in [0, 1] (virtual particles: their own weight)
   double kappa = 1.0;   ///< curvature scale of the pair (1 = none)
   int index = -1;       ///< particle index in its domain; -1 for a virtual particle
-};
-
-/// Distance between particles of one domain. o = grad_{x_i}(d^2/2) must satisfy |o| = d, which
-/// holds for the Euclidean distance (o = x_i - x_j) and for geodesic distances (o = d grad d).
-template <unsigned D>
-class IntrashapeDistance {
-public:
-  virtual ~IntrashapeDistance() = default;
-  virtual PointD<D> offset(const PointD<D>& xi, const SamplingNeighbor<D>& neighbor) const = 0;
 };
 
 struct SurfaceEntropyOptions {
@@ -51,14 +44,17 @@ public:
   using Point = PointD<D>;
   using Neighbors = std::vector<SamplingNeighbor<D>>;
 
-  explicit SurfaceEntropy(SurfaceEntropyOptions options = {}, const IntrashapeDistance<D>* distance = nullptr)
-      : options_(options), distance_(distance) {}
+  /// `domain`: null or a Euclidean domain -> Euclidean offsets; otherwise the domain's
+  /// distanceOffset() (not owned). Virtual particles (index -1) always use Euclidean offsets:
+  /// they are mirror images off the surface.
+  explicit SurfaceEntropy(SurfaceEntropyOptions options = {}, const SurfaceDomain<D>* domain = nullptr)
+      : options_(options), distance_(domain && !domain->euclidean() ? domain : nullptr) {}
 
   const SurfaceEntropyOptions& options() const { return options_; }
 
-  /// o_ij (Euclidean: xi - xj, else the distance object's).
+  /// o_ij = grad_xi(d_ij^2 / 2) (Euclidean: xi - xj, else the domain's).
   Point offset(const Point& xi, const SamplingNeighbor<D>& nb) const {
-    return distance_ ? distance_->offset(xi, nb) : Point(xi - nb.position);
+    return distance_ && nb.index >= 0 ? distance_->distanceOffset(xi, nb.position) : Point(xi - nb.position);
   }
 
   /// Kernel width maximising the local Parzen likelihood
@@ -79,7 +75,7 @@ public:
 
 private:
   SurfaceEntropyOptions options_;
-  const IntrashapeDistance<D>* distance_;
+  const SurfaceDomain<D>* distance_;
 };
 
 /// Curvature scale kappa(mc) = 1 + rho clamp((mc - lo)/(hi - lo), 0, 1) (notes §4.7; clamped so that

@@ -33,6 +33,14 @@ struct SplitReport {
   int fallbacks = 0;  ///< new particles (over all shapes) that needed a fallback placement
 };
 
+/// What alignProcrustes did.
+struct ProcrustesStatus {
+  bool aligned = false;    ///< false: too few particles, nothing changed
+  bool converged = false;  ///< the generalized Procrustes iteration met its tolerance
+  int iterations = 0;
+  explicit operator bool() const { return aligned; }
+};
+
 template <unsigned D>
 class ParticleSystem {
 public:
@@ -74,6 +82,8 @@ public:
   const Positions& localPositions(int dom) const { return local_[std::size_t(dom)]; }
   Point localPosition(int dom, int i) const { return local_[std::size_t(dom)].row(i).transpose(); }
   /// Move particle i of domain dom (also updates the neighbourhood). No projection here.
+  /// InvalidArgument for an index out of range (as every index-taking method but the inline
+  /// localPosition/numParticles accessors).
   void setLocalPosition(int dom, int i, const Point& x);
 
   Point worldPosition(int dom, int i) const;
@@ -99,20 +109,16 @@ public:
   /// Generalized Procrustes over shapes on prefix * local (all domains of a shape concatenated);
   /// sets every shape's Procrustes transform. Returns false and changes nothing when a shape has
   /// fewer than options.minimumPoints particles.
-  bool alignProcrustes(const ProcrustesOptions& options);
+  ProcrustesStatus alignProcrustes(const ProcrustesOptions& options);
 
   // ---- neighbourhoods ----------------------------------------------------------------------
-  /// Particles of domain dom within `radius` of particle i (excluding i), sorted by index.
+  /// Particles of domain dom within `radius` of particle i (excluding i), sorted by index, in the
+  /// domain's distance (SurfaceDomain::refineNeighbors; Euclidean by default).
   void neighbors(int dom, int i, double radius, std::vector<Neighbor>& out) const;
   /// Same answer; the non-const overload also tunes the domain's grid cell size to the radii
   /// asked for (HashGrid::queryAdapting), so the optimizer never has to. Safe concurrently for
   /// different shapes (each domain has its own grid), like setLocalPosition.
   void neighbors(int dom, int i, double radius, std::vector<Neighbor>& out);
-  /// Same for an arbitrary point (exclude = -1 for none).
-  void neighborsOf(int dom, const Point& x, double radius, int exclude,
-                   std::vector<Neighbor>& out) const;
-  /// Cell size of every domain's hash grid (default: 3 * domain spacing); rehashes.
-  void setNeighborhoodCellSize(int dom, double cellSize);
   const HashGrid<D>& grid(int dom) const { return grids_[std::size_t(dom)]; }
 
   // ---- splitting ---------------------------------------------------------------------------
@@ -140,6 +146,8 @@ public:
 private:
   void rebuildGrid(int dom);
   void checkDomain(int dom) const;
+  void checkShape(int shape) const;
+  void checkParticle(int dom, int i) const;
 
   int numShapes_;
   int domainsPerShape_;

@@ -1,14 +1,18 @@
 #pragma once
-#include <vector>
-// The surface particles of one shape (one anatomy) live on. Abstract so that mesh and contour
-// domains can be added beside ImplicitSurfaceDomain without changing the particle system or the
-// optimizer. All methods are const and thread-safe: a domain is read-only after construction.
+// The surface particles of one shape (one anatomy) live on: the optimizer's domain interface.
+// Abstract so that mesh and contour domains are added beside ImplicitSurfaceDomain without
+// changing the particle system or the optimizer: projection, moves across the surface, normals,
+// curvature, the distance between two surface points and the neighbour query are all here
+// (docs/architecture.md, "Adding a domain"). All methods are const and thread-safe: a domain is
+// read-only after construction.
 //
 // Positions are in the domain's own (local, image physical) coordinates.
 #include <memory>
+#include <vector>
 
 #include "pssm/Particles/Constraints.h"
 #include "pssm/Particles/Geometry.h"
+#include "pssm/Particles/Neighborhood.h"
 
 namespace pssm {
 
@@ -55,8 +59,20 @@ public:
   /// sqrt(sum k_i^2): the reference system's curvature magnitude for adaptivity (notes §4.7).
   double curvatureMagnitude(const Point& x) const { return principalCurvatures(x).norm(); }
 
+  // ---- intrinsic distance: sampling entropy and neighbour search use these -------------------
+  /// True when distance() is the Euclidean |a - b| (the optimizer then skips the calls below).
+  virtual bool euclidean() const { return true; }
   /// Distance between two surface points; Euclidean here, geodesic for domains that know it.
+  /// Must never be shorter than the Euclidean distance (the neighbour search relies on it).
   virtual double distance(const Point& a, const Point& b) const { return (a - b).norm(); }
+  /// grad_a (distance(a, b)^2 / 2), whose length is distance(a, b): a - b when Euclidean,
+  /// d grad_a d for a geodesic distance. The sampling entropy's pair offset.
+  virtual Point distanceOffset(const Point& a, const Point& b) const { return a - b; }
+  /// The neighbour query: `found` holds the particles (rows of `positions`) within Euclidean
+  /// distance `radius` of x, sorted by index; a domain with its own distance keeps those within
+  /// distance() < radius and sets their distance (the order stays). Euclidean: unchanged.
+  virtual void refineNeighbors(const Point& x, double radius, const PositionsD<D>& positions,
+                               std::vector<Neighbor>& found) const {}
 
   /// Inside the sampled region (image bounds and narrow band for implicit domains).
   virtual bool isInside(const Point& x) const = 0;
@@ -85,7 +101,8 @@ public:
   /// image or band); the projected result must be valid, else the step is halved (at most 4
   /// tries) and finally the particle stays at x with status Rejected. Never throws for numerical
   /// reasons. Constraints and positions are both in the domain's local coordinates.
-  StepResult<D> move(const Point& x, const Point& step) const;
+  /// Virtual: a mesh domain walks across faces instead.
+  virtual StepResult<D> move(const Point& x, const Point& step) const;
 
 private:
   ConstraintSet<D> constraints_;

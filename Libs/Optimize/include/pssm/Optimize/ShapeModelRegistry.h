@@ -1,0 +1,34 @@
+#pragma once
+// Shape models by name: the model whose residuals the optimization phase's ensemble entropy
+// measures (pssm/Optimize/ShapeSpaceTerms.h). "mean" is built in; a new model (regression,
+// mixed effects, ...) is a ShapeModel subclass in its own files plus one line in
+// ShapeModelRegistry.cxx's list. The <shape_model> tag and ScheduleOptions::shapeModel name one.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pssm/Optimize/ShapeSpaceTerms.h"
+
+namespace pssm {
+
+/// Per-shape data a model may need, in shape order (empty when not given).
+struct ShapeModelInput {
+  std::vector<double> explanatory;  ///< one covariate (e.g. age, time) per shape
+  std::vector<int> subjects;        ///< subject id per shape (longitudinal models)
+};
+
+struct ShapeModelType {
+  std::string name;
+  std::string description;  ///< one line for --help and the generated docs
+  /// Build the model for `shapes` shapes; throws InvalidArgument naming what is missing.
+  std::shared_ptr<ShapeModel> (*make)(const ShapeModelInput& input, int shapes);
+};
+
+/// Every registered model, in registration order.
+const std::vector<ShapeModelType>& shapeModelTypes();
+/// The model named `name`; InvalidArgument listing the known names when there is none.
+const ShapeModelType& shapeModelType(const std::string& name);
+/// "mean, regression, ..." (for messages and docs).
+std::string shapeModelNames();
+
+}  // namespace pssm

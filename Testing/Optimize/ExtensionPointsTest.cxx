@@ -1,0 +1,107 @@
+// The optimizer's extension points used from outside the library: a domain written in a test
+// file (an analytic sphere with its geodesic distance) goes through the particle system's
+// neighbour query and the public Schedule without XML or files; the registries answer by name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "GeodesicSphereDomain.h"
+#include "pssm/Common/Exceptions.h"
+#include "pssm/Optimize/Coverage.h"
+#include "pssm/Optimize/DomainRegistry.h"
+#include "pssm/Optimize/Schedule.h"
+#include "pssm/Optimize/ShapeModelRegistry.h"
+
+using namespace pssm;
+
+TEST(ExtensionPoints, NeighbourQueryUsesTheDomainsDistance) {
+  auto sphere = std::make_shared<test::GeodesicSphereDomain>(1.0);
+  ParticleSystem<3> ps(1, 1);
+  ps.setDomain(0, sphere);
+  // particle 1 at 1.0 rad (geodesic 1.00, chord 0.959), particle 2 at 1.02 rad (geodesic 1.02,
+  // chord 0.976): both within a Euclidean radius 1, only particle 1 within geodesic radius 1.0001
+  PositionsD<3> P(3, 3);
+  P.row(0) = PointD<3>(1, 0, 0).transpose();
+  P.row(1) = PointD<3>(std::cos(1.0), std::sin(1.0), 0).transpose();
+  P.row(2) = PointD<3>(std::cos(1.02), 0, std::sin(1.02)).transpose();
+  ps.setAllLocalPositions({P});
+  std::vector<Neighbor> nb;
+  ps.neighbors(0, 0, 1.0001, nb);
+  ASSERT_EQ(nb.size(), 1u);
+  EXPECT_EQ(nb[0].index, 1);
+  EXPECT_NEAR(nb[0].distance, 1.0, 1e-12);  // the geodesic distance, not the chord
+  ps.neighbors(0, 0, 1.03, nb);
+  ASSERT_EQ(nb.size(), 2u);
+  EXPECT_NEAR(nb[1].distance, 1.02, 1e-12);
+  EXPECT_GT(sphere->refineCalls, 0);
+}
+
+TEST(ExtensionPoints, ScheduleRunsOnAnInMemoryDomainWithoutFiles) {
+  constexpr int kShapes = 3;
+  std::vector<std::shared_ptr<test::GeodesicSphereDomain>> spheres;
+  ParticleSystem<3> ps(kShapes, 1);
+  for (int s = 0; s < kShapes; ++s) {
+    spheres.push_back(std::make_shared<test::GeodesicSphereDomain>(5.0 + s, PointD<3>(s, -s, 0.5 * s)));
+    ps.setDomain(s, spheres.back());
+  }
+  ScheduleOptions o;
+  o.numberOfParticles = {24};  // not a power of two: rounds of 1, 2, 4, 8, 8 new particles
+  o.iterationsPerSplit = 40;
+  o.optimizationIterations = 60;
+  o.relativeWeighting = 10;
+  o.procrustesInterval = 5;
+  Schedule<3> schedule(ps, o);
+  ASSERT_EQ(schedule.phases().size(), 6u);  // init1..init5, optimize
+  EXPECT_EQ(schedule.phases()[4].split, std::vector<int>{8});
+  int iterations = 0, phasesEnded = 0;
+  Schedule<3>::Callbacks cb;
+  cb.iteration = [&](int, const IterationRecord& rec) {
+    ++iterations;
+    EXPECT_TRUE(std::isfinite(rec.totalEnergy));
+    return true;
+  };
+  cb.phaseEnd = [&](int, const PhaseReport&) { ++phasesEnded; };
+  const ScheduleResult res = schedule.run(cb);
+  EXPECT_FALSE(res.interrupted);
+  EXPECT_EQ(phasesEnded, 6);
+  EXPECT_EQ(iterations, schedule.progress().totalIterations);
+  EXPECT_LE(iterations, schedule.plannedIterations());
+  for (int s = 0; s < kShapes; ++s) {
+    ASSERT_EQ(ps.numParticles(0), 24);
+    EXPECT_GT(spheres[std::size_t(s)]->refineCalls, 0) << "the optimizer's neighbour search used the domain";
+    for (int i = 0; i < 24; ++i)
+      EXPECT_NEAR((ps.localPosition(s, i) - PointD<3>(s, -s, 0.5 * s)).norm(), 5.0 + s, 1e-9);
+  }
+  // spread over each sphere: no surface point farther than 2 mean spacings from a particle
+  EXPECT_LT(res.phases.back().coverage, 2.0);
+}
+
+TEST(ExtensionPoints, ScheduleChecksItsInputsUpFront) {
+  ParticleSystem<3> ps(2, 1);
+  ps.setDomain(0, std::make_shared<test::GeodesicSphereDomain>(5.0));
+  ScheduleOptions o;
+  o.numberOfParticles = {8};
+  try {
+    Schedule<3> s(ps, o);
+    FAIL() << "no error for a missing domain";
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "particle system: domain 1 has not been set");
+  }
+  ps.setDomain(1, std::make_shared<test::GeodesicSphereDomain>(6.0));
+  o.endingRegularization = -1;
+  EXPECT_THROW(Schedule<3>(ps, o), InvalidArgument);
+}
+
+TEST(ExtensionPoints, RegistriesAnswerByName) {
+  ASSERT_NE(findDomainType("image"), nullptr);
+  EXPECT_EQ(findDomainType("mesh"), nullptr);
+  EXPECT_EQ(domainTypeNames().substr(0, 5), "image");
+  EXPECT_EQ(shapeModelType("mean").make({}, 4)->name(), "mean");
+  try {
+    shapeModelType("quadratic");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("<shape_model> 'quadratic' is not a shape model (known: mean"),
+              std::string::npos);
+  }
+}

@@ -7,6 +7,12 @@ pssm_add_gtest(NAME OptimizeUnitTests
   LIBS ParticleSSM::Optimize
   LABEL unit)
 
+# Regression and mixed-effects shape models (issue 11): fixtures in Testing/data/mixed-effects.
+pssm_add_gtest(NAME OptimizeTimeModelTests
+  SOURCES TimeShapeModelsTest.cxx
+  LIBS ParticleSSM::Optimize
+  LABEL unit)
+
 add_library(pssmOptimizeTestSupport STATIC OptimizeTestSupport.cxx)
 target_link_libraries(pssmOptimizeTestSupport PUBLIC ParticleSSM::Optimize ParticleSSM::IO)
 pssm_link_itk(pssmOptimizeTestSupport)

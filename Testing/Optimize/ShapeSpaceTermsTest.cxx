@@ -8,18 +8,12 @@
 
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Optimize/ShapeSpaceTerms.h"
+#include "ShapeSpaceTestSupport.h"
 
 using namespace pssm;
+using pssm::test::randomMatrix;
 
 namespace {
-Matrix randomMatrix(int r, int c, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Matrix m(r, c);
-  for (int j = 0; j < c; ++j)
-    for (int i = 0; i < r; ++i) m(i, j) = u(rng);
-  return m;
-}
 
 void checkGradient(ShapeSpaceTerm& term, const Matrix& Y, double alpha, double tol) {
   ShapeSpaceEvaluation ev;
@@ -30,14 +24,7 @@ void checkGradient(ShapeSpaceTerm& term, const Matrix& Y, double alpha, double t
   std::uniform_int_distribution<int> ri(0, int(Y.rows()) - 1), ci(0, int(Y.cols()) - 1);
   for (int k = 0; k < 25; ++k) {
     const int i = ri(rng), j = ci(rng);
-    const double h = 1e-6;
-    Matrix Yp = Y, Ym = Y;
-    Yp(i, j) += h;
-    Ym(i, j) -= h;
-    ShapeSpaceEvaluation ep, em;
-    term.evaluate(Yp, alpha, ep);
-    term.evaluate(Ym, alpha, em);
-    const double fd = (ep.energy - em.energy) / (2 * h);
+    const double fd = pssm::test::centralDifference(term, Y, alpha, i, j, 1e-6);
     EXPECT_NEAR(ev.gradient(i, j), fd, tol * std::max(1.0, std::abs(fd))) << i << "," << j;
   }
 }

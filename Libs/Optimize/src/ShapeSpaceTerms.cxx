@@ -92,6 +92,7 @@ void EnsembleEntropyTerm::evaluate(const Matrix& Y, double alpha, ShapeSpaceEval
     out.minEigenvalue = (rows < N ? 0.0 : lam.minCoeff()) + alpha;
   }
   out.energy = 0.5 * double(N - 1) * energy;
+  model_->residualGradientToShape(out.gradient);
   if (!std::isfinite(out.energy) || !out.gradient.allFinite())
     throw NumericalError("ensemble entropy: non-finite energy or gradient (alpha " + std::to_string(alpha) + ")");
 }
@@ -104,6 +105,7 @@ void MeanEnergyTerm::evaluate(const Matrix& Y, double, ShapeSpaceEvaluation& out
   model_->residuals(Y, residual_);
   out.energy = 0.5 * residual_.squaredNorm();
   out.gradient = residual_;
+  model_->residualGradientToShape(out.gradient);
   out.curvature = Vector::Ones(Y.cols());
   out.minEigenvalue = 0;
 }

@@ -6,8 +6,10 @@
 // that the step control uses for trial positions. See docs/algorithms/entropy-terms.md.
 //
 // The "shape model" hook: a term sees the residuals R = Y - model(Y) of a model refitted on
-// every evaluation (the mean by default; regression or mixed-effects models plug in here), and
-// the model lags: dE/dY is taken as dE/dR. For the mean model this is exact (R P 1 = 0).
+// every evaluation (the mean by default; regression or mixed-effects models plug in here). The
+// term computes dE/dR and the model maps it to dE/dY (ShapeModel::residualGradientToShape). The
+// default map is the identity ("the model lags"), which is exact whenever R = Y P with P a
+// symmetric projection (the mean, the regression on t): see docs/algorithms/time-models.md.
 #include <memory>
 #include <string>
 
@@ -22,6 +24,11 @@ public:
   virtual std::string name() const = 0;
   /// Refit to Y (rows x N) and write the residuals R = Y - model(Y) (rows x N).
   virtual void residuals(const Matrix& Y, Matrix& R) = 0;
+  /// Turn dE/dR (rows x N, at the residuals of the last residuals() call) into the dE/dY the
+  /// optimizer uses, in place. Identity by default: exact when R = Y P with P a symmetric
+  /// projection (P^2 = P = P^T) and dE/dR = R S with S commuting with P (both terms here, since
+  /// S is a function of R^T R = P Y^T Y P), because then dE/dR P = R S P = R P S = R S.
+  virtual void residualGradientToShape(Matrix& gradient) const { (void)gradient; }
 };
 
 /// model(Y) = the row mean of Y.

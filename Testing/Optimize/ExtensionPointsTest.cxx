@@ -92,11 +92,38 @@ TEST(ExtensionPoints, ScheduleChecksItsInputsUpFront) {
   EXPECT_THROW(Schedule<3>(ps, o), InvalidArgument);
 }
 
+// A registered shape model reaches the optimization phase by name and runs there.
+TEST(ExtensionPoints, ScheduleUsesTheNamedShapeModel) {
+  constexpr int kShapes = 4;
+  ParticleSystem<3> ps(kShapes, 1);
+  for (int s = 0; s < kShapes; ++s) ps.setDomain(s, std::make_shared<test::GeodesicSphereDomain>(5.0 + s));
+  ScheduleOptions o;
+  o.numberOfParticles = {16};
+  o.iterationsPerSplit = 20;
+  o.optimizationIterations = 30;
+  o.shapeModel = "regression";
+  o.shapeModelInput.explanatory = {0, 1, 2, 3};
+  Schedule<3> schedule(ps, o);
+  const auto* term = dynamic_cast<EnsembleEntropyTerm*>(schedule.phases().back().settings.correspondence.get());
+  ASSERT_NE(term, nullptr);
+  EXPECT_EQ(const_cast<EnsembleEntropyTerm*>(term)->model().name(), "regression");
+  const ScheduleResult res = schedule.run();
+  EXPECT_TRUE(std::isfinite(res.last.correspondenceEnergy));
+  o.shapeModelInput.explanatory = {0, 1, 2};
+  try {
+    Schedule<3> bad(ps, o);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "<explanatory_variable> has 3 values for 4 shapes");
+  }
+}
+
 TEST(ExtensionPoints, RegistriesAnswerByName) {
   ASSERT_NE(findDomainType("image"), nullptr);
   EXPECT_EQ(findDomainType("mesh"), nullptr);
   EXPECT_EQ(domainTypeNames().substr(0, 5), "image");
   EXPECT_EQ(shapeModelType("mean").make({}, 4)->name(), "mean");
+  EXPECT_EQ(shapeModelNames(), "mean, regression, mixed_effects");
   try {
     shapeModelType("quadratic");
     FAIL();

@@ -271,3 +271,25 @@ TEST(OptimizeDefaults, LibraryOptionsAreValidatedByTag) {
   EXPECT_NE(errorOf(kMin + "<min_time_step>20</min_time_step>").find("<min_time_step> 20 exceeds <max_time_step> 10"),
             std::string::npos);
 }
+
+// The reference's tags pick the time models (notes §2.1): explanatory_variable -> regression,
+// with timepts_per_subject > 1 -> mixed effects (individual-major subjects).
+TEST(OptimizeParameters, ExplanatoryVariableChoosesTheTimeModel) {
+  const OptimizeSettings r = optimizeSettingsFrom(parse(kMin + "<explanatory_variable>1 2.5</explanatory_variable>"));
+  EXPECT_EQ(r.schedule.shapeModel, "regression");
+  EXPECT_EQ(r.schedule.shapeModelInput.explanatory, (std::vector<double>{1, 2.5}));
+  const std::string four = "<number_of_particles>32</number_of_particles>\n<inputs>a.nrrd b.nrrd c.nrrd d.nrrd</inputs>\n";
+  const OptimizeSettings m =
+      optimizeSettingsFrom(parse(four + "<explanatory_variable>1 2 1 3</explanatory_variable><timepts_per_subject>2</timepts_per_subject>"));
+  EXPECT_EQ(m.schedule.shapeModel, "mixed_effects");
+  EXPECT_EQ(m.schedule.shapeModelInput.subjects, (std::vector<std::string>{"0", "0", "1", "1"}));
+  EXPECT_EQ(optimizeSettingsFrom(parse(kMin)).schedule.shapeModel, "mean");
+  EXPECT_NE(errorOf(kMin + "<explanatory_variable>1 2 3</explanatory_variable>")
+                .find("<explanatory_variable> has 3 values but there are 2 shapes"),
+            std::string::npos);
+  EXPECT_NE(errorOf(four + "<explanatory_variable>1 2 1 3</explanatory_variable><timepts_per_subject>3</timepts_per_subject>")
+                .find("<timepts_per_subject> 3 does not divide the 4 shapes"),
+            std::string::npos);
+  // written back and read again: the same model and data
+  EXPECT_EQ(optimizeParametersXml(optimizeSettingsFrom(parse(optimizeParametersXml(m)))), optimizeParametersXml(m));
+}

@@ -1,6 +1,7 @@
 #include "pssm/Optimize/OptimizeParameters.h"
 
 #include "pssm/Optimize/DomainRegistry.h"
+#include "pssm/Optimize/TimeShapeModels.h"
 #include <Eigen/Geometry>
 
 #include <filesystem>
@@ -48,8 +49,13 @@ void addIoTags(ParameterTable& t) {
   t.addIgnored("distribution_plane_id", T::Int, "Distribution cutting plane index.");
   t.addIgnored("distribution_cutting_plane", T::DoubleList, "One plane shared by all shapes (9 numbers).");
   t.addIgnored("output_cutting_plane_file", T::String, "Cutting-plane output file.");
-  t.addIgnored("explanatory_variable", T::DoubleList, "Regression covariate (one per shape).");
-  t.addIgnored("timepts_per_subject", T::Int, "Mixed effects: time points per subject.");
+  t.addNoDefault("explanatory_variable", T::DoubleList,
+                 "One covariate (age, time) per shape: the optimization phase then minimises the entropy of the "
+                 "residuals of a regression on it (shape_model regression, chosen when shape_model is not given).");
+  t.add("timepts_per_subject", T::Int, "1",
+        "With explanatory_variable: > 1 = shapes come individual-major, this many per subject, and the model is "
+        "linear mixed effects (shape_model mixed_effects, chosen when shape_model is not given).")
+      .range(1, 1e9);
 }
 
 void addScheduleTags(ParameterTable& t) {
@@ -265,6 +271,13 @@ void checkLists(const Parameters& p, std::vector<ParseIssue>& out) {
       for (double r : p.getDoubleList("sphere_radii"))
         if (r == 0.0) out.push_back(p.issue("sphere_radii", "<sphere_radii>: a radius of 0 has no inside or outside"));
   }
+  if (p.has("explanatory_variable") && nIn % dps == 0 && listSize(p, "explanatory_variable") != nIn / dps)
+    out.push_back(p.issue("explanatory_variable", "<explanatory_variable> has " +
+                                                      std::to_string(listSize(p, "explanatory_variable")) +
+                                                      " values but there are " + std::to_string(nIn / dps) + " shapes"));
+  if (p.given("timepts_per_subject") && nIn % dps == 0 && (nIn / dps) % size_t(p.getInt("timepts_per_subject")) != 0)
+    out.push_back(p.issue("timepts_per_subject", "<timepts_per_subject> " + std::to_string(p.getInt("timepts_per_subject")) +
+                                                     " does not divide the " + std::to_string(nIn / dps) + " shapes"));
   if (p.has("fixed_landmarks")) {
     auto v = p.getIntList("fixed_landmarks");
     if (v.size() % 2) out.push_back(p.issue("fixed_landmarks", "<fixed_landmarks> needs pairs 'domain particle'"));
@@ -382,6 +395,14 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   o.randomSeed = static_cast<unsigned long long>(p.getInt("random_seed"));
   o.coverageSamples = p.getInt("coverage_samples");
   o.shapeModel = p.getString("shape_model");
+  if (p.has("explanatory_variable")) {
+    o.shapeModelInput.explanatory = p.getDoubleList("explanatory_variable");
+    const int tps = p.getInt("timepts_per_subject");
+    if (!p.given("shape_model")) o.shapeModel = tps > 1 ? "mixed_effects" : "regression";
+    if (tps > 1 || o.shapeModel == "mixed_effects")
+      o.shapeModelInput.subjects =
+          subjectsFromTimepointsPerSubject(int(o.shapeModelInput.explanatory.size()), std::max(tps, 1));
+  }
   OptimizerOptions& oo = o.optimizer;
   oo.neighborhoodToSigma = p.getDouble("neighborhood_to_sigma");
   oo.maxRadiusFactor = p.getDouble("max_radius_factor");
@@ -548,6 +569,15 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
   if (!s.fixedDomains.empty()) x.list("fixed_domains", s.fixedDomains);
   // ParticleSSM's own options
   x.tag("shape_model", o.shapeModel);
+  if (!o.shapeModelInput.explanatory.empty()) x.list("explanatory_variable", o.shapeModelInput.explanatory);
+  {
+    // subjects as the reference's equal blocks when they are (else the count cannot say it)
+    const auto& sub = o.shapeModelInput.subjects;
+    int tps = 1;
+    while (std::size_t(tps) < sub.size() && sub[std::size_t(tps)] == sub[0]) ++tps;
+    if (!sub.empty() && sub == subjectsFromTimepointsPerSubject(int(sub.size()), tps)) x.integer("timepts_per_subject", tps);
+    else x.integer("timepts_per_subject", 1);
+  }
   x.integer("early_stop_patience", o.earlyStopPatience);
   x.integer("procrustes_minimum_points", o.procrustesMinimumPoints);
   x.flag("drift_free_initialization", o.driftFreeInitialization);

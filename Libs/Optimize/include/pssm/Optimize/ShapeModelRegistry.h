@@ -1,8 +1,8 @@
 #pragma once
 // Shape models by name: the model whose residuals the optimization phase's ensemble entropy
-// measures (pssm/Optimize/ShapeSpaceTerms.h). "mean" is built in; a new model (regression,
-// mixed effects, ...) is a ShapeModel subclass in its own files plus one line in
-// ShapeModelRegistry.cxx's list. The <shape_model> tag and ScheduleOptions::shapeModel name one.
+// measures (pssm/Optimize/ShapeSpaceTerms.h). "mean", "regression" and "mixed_effects"
+// (TimeShapeModels.h) are registered; a new model is a ShapeModel subclass in its own files plus
+// one line in ShapeModelRegistry.cxx's list. The <shape_model> tag and ScheduleOptions::shapeModel name one.
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,7 +14,7 @@ namespace pssm {
 /// Per-shape data a model may need, in shape order (empty when not given).
 struct ShapeModelInput {
   std::vector<double> explanatory;  ///< one covariate (e.g. age, time) per shape
-  std::vector<int> subjects;        ///< subject id per shape (longitudinal models)
+  std::vector<std::string> subjects;  ///< subject id per shape (longitudinal models)
 };
 
 struct ShapeModelType {

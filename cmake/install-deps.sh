@@ -3,7 +3,7 @@
 # Idempotent: packages already present are left alone; apt-get update runs first.
 set -euo pipefail
 PKGS=(build-essential cmake ninja-build ccache pkg-config
-      libinsighttoolkit5-dev libvtk9-dev libeigen3-dev libtinyxml2-dev
+      libinsighttoolkit5-dev libvtk9-dev libeigen3-dev libtinyxml2-dev nlohmann-json3-dev
       libgtest-dev googletest libbenchmark-dev libcli11-dev libomp-dev
       libcgal-dev libgmp-dev libmpfr-dev zlib1g-dev
       chromium)  # chromium: headless check of the HTML analysis report (Testing/AnalyzeReport)

@@ -7,4 +7,5 @@ file(GLOB PSSM_OPTIMIZE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 pssm_add_component(NAME Optimize
   SOURCES ${PSSM_OPTIMIZE_SOURCES}
   PUBLIC_DEPS ParticleSSM::Particles ParticleSSM::Alignment ParticleSSM::IO ParticleSSM::Common Eigen3::Eigen
-              OpenMP::OpenMP_CXX)
+              OpenMP::OpenMP_CXX
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

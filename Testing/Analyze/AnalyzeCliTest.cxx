@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "EllipsoidData.h"
 
 namespace fs = std::filesystem;
@@ -221,7 +223,10 @@ TEST_F(AnalyzeCli, ByteIdenticalWhateverTheThreadCountAndMultiDomain) {
   EXPECT_GT(compared, 10);
   EXPECT_TRUE(fs::exists(dir_ / "t1" / "mean_shape_domain0.particles"));
   EXPECT_TRUE(fs::exists(dir_ / "t1" / "mean_shape_domain1.particles"));
-  EXPECT_NE(slurp(dir_ / "t1" / "analysis.json").find("\"particles_per_domain\":[128,128]"), std::string::npos);
+  const auto summary = nlohmann::json::parse(slurp(dir_ / "t1" / "analysis.json"));
+  EXPECT_EQ(summary.at("particles_per_domain"), nlohmann::json::array({128, 128}));
+  EXPECT_EQ(summary.at("domains_per_shape"), 2);
+  EXPECT_EQ(summary.at("particles"), 256);
   // 4 shapes -> 3 rows.
   const std::string csv = slurp(dir_ / "t1" / "evaluation_standard.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
@@ -262,11 +267,7 @@ void writeGroundTruthCohort(const fs::path& dir, int shapes, int shifted = -1, i
   }
 }
 
-double jsonNumber(const std::string& json, const std::string& key) {
-  const auto at = json.find("\"" + key + "\":");
-  if (at == std::string::npos) return std::nan("");
-  return std::stod(json.substr(at + key.size() + 3));
-}
+nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 
 }  // namespace
 
@@ -279,9 +280,14 @@ TEST_F(AnalyzeCli, CorrespondenceErrorOnlyFromDirectoriesUndoesTheGroomTransform
   const std::string out = slurp(dir_ / "stdout.txt");
   EXPECT_NE(out.find("correspondence error (mean spacings): median "), std::string::npos) << out;
   EXPECT_NE(out.find("(5 shapes x 64 particles, 256 ground-truth points)"), std::string::npos) << out;
-  const std::string json = slurp(dir_ / "ok" / "correspondence_error.json");
-  EXPECT_LT(jsonNumber(json, "max"), 1e-9) << json;
-  EXPECT_EQ(jsonNumber(json, "uncovered_fraction_max"), 0.0) << json;
+  const auto json = readJson(dir_ / "ok" / "correspondence_error.json");
+  EXPECT_LT(json.at("max").get<double>(), 1e-9) << json;
+  EXPECT_EQ(json.at("uncovered_fraction_max").get<double>(), 0.0) << json;
+  EXPECT_EQ(json.at("shapes"), 5);
+  EXPECT_EQ(json.at("particles"), 64);
+  ASSERT_EQ(json.at("ground_truth_files").size(), 5u);
+  EXPECT_EQ(json["ground_truth_files"][4], (dir_ / "gt" / "ell_04.particles").string());
+  EXPECT_EQ(json.at("transform_files").size(), 5u);
   std::ifstream csv(dir_ / "ok" / "correspondence_error.csv");
   std::string line;
   std::getline(csv, line);
@@ -306,7 +312,9 @@ TEST_F(AnalyzeCli, CorrespondenceErrorOnlyFromDirectoriesUndoesTheGroomTransform
   // Without the transforms the frames differ by the centring translation: a large error.
   r = run(common + " -o " + (dir_ / "noxf").string());
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_GT(jsonNumber(slurp(dir_ / "noxf" / "correspondence_error.json"), "median"), 0.5);
+  const auto noTransforms = readJson(dir_ / "noxf" / "correspondence_error.json");
+  EXPECT_GT(noTransforms.at("median").get<double>(), 0.5);
+  EXPECT_TRUE(noTransforms.at("transform_files").empty());
 }
 
 TEST_F(AnalyzeCli, CorrespondenceErrorInTheAnalysisJsonAndTheReport) {
@@ -326,13 +334,17 @@ TEST_F(AnalyzeCli, CorrespondenceErrorInTheAnalysisJsonAndTheReport) {
                                             "<parallel_analysis_permutations>10</parallel_analysis_permutations>\n");
   const ToolRun r = run(xml.string() + " --output-dir " + (dir_ / "out").string());
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string json = slurp(dir_ / "out" / "analysis.json");
-  ASSERT_NE(json.find("\"correspondence_error\":{\"shapes\":4,\"particles\":64,\"ground_truth_points\":256"),
-            std::string::npos) << json;
+  const auto json = readJson(dir_ / "out" / "analysis.json");
+  const auto& ce = json.at("correspondence_error");
+  ASSERT_TRUE(ce.is_object()) << json;
+  EXPECT_EQ(ce.at("shapes"), 4);
+  EXPECT_EQ(ce.at("particles"), 64);
+  EXPECT_EQ(ce.at("ground_truth_points"), 256);
+  EXPECT_EQ(ce.at("subjects").size(), 4u);
   // One shape of 4 one ground-truth row off: every particle has the spread |d| sqrt(3)/4, and
   // consecutive Fibonacci rows are far apart on the surface (the golden angle), so |d| is several
   // particle spacings.
-  const double median = jsonNumber(json.substr(json.find("\"correspondence_error\"")), "median");
+  const double median = ce.at("median").get<double>();
   EXPECT_GT(median, 1.0);
   const std::string csv = slurp(dir_ / "out" / "correspondence_error.csv");
   EXPECT_NE(csv.find(",ell_02_DT_local,"), std::string::npos);  // the shifted shape is the worst

@@ -7,7 +7,7 @@ pssm_add_gtest(NAME AnalyzeTests
   LABEL unit)
 pssm_add_gtest(NAME AnalyzeCliTests
   SOURCES AnalyzeCliTest.cxx
-  LIBS ParticleSSM::IO
+  LIBS ParticleSSM::IO nlohmann_json::nlohmann_json
   LABEL integration)
 if(TARGET pssm-analyze)
   add_dependencies(AnalyzeCliTests pssm-analyze)

@@ -3,9 +3,10 @@ if(NOT TARGET pssmAnalyze)
   return()
 endif()
 pssm_add_gtest(NAME AnalyzeReportTests
-  SOURCES ReconstructionTest.cxx PlotTest.cxx RenderTest.cxx ReportTest.cxx ReportTestData.cxx
-  LIBS ParticleSSM::Analyze ParticleSSM::IO tinyxml2::tinyxml2
+  SOURCES ReconstructionTest.cxx PlotTest.cxx RenderTest.cxx ReportTest.cxx ReportTestData.cxx AnalysisJsonTest.cxx
+  LIBS ParticleSSM::Analyze ParticleSSM::IO tinyxml2::tinyxml2 nlohmann_json::nlohmann_json
   LABEL unit)
+target_include_directories(AnalyzeReportTests PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Common)
 
 # Writes the synthetic report for the browser check below.
 add_executable(pssm-report-fixture ReportFixtureMain.cxx ReportTestData.cxx)

@@ -3,9 +3,12 @@ if(NOT TARGET pssmOptimize)
 endif()
 pssm_add_gtest(NAME OptimizeUnitTests
   SOURCES SurfaceEntropyTest.cxx ShapeSpaceTermsTest.cxx OptimizeParametersTest.cxx ConsensusSplitTest.cxx
-          CoverageTest.cxx SurfaceAlignmentTest.cxx
-  LIBS ParticleSSM::Optimize
+          CoverageTest.cxx SurfaceAlignmentTest.cxx RunSummaryJsonTest.cxx
+  LIBS ParticleSSM::Optimize nlohmann_json::nlohmann_json
   LABEL unit)
+# RunSummaryJsonTest calls the summary writer, an internal of Optimize (src/RunOutputs.h).
+target_include_directories(OptimizeUnitTests PRIVATE ${PROJECT_SOURCE_DIR}/Libs/Optimize/src
+                                                   ${PROJECT_SOURCE_DIR}/Testing/Common)
 
 add_library(pssmOptimizeTestSupport STATIC OptimizeTestSupport.cxx)
 target_link_libraries(pssmOptimizeTestSupport PUBLIC ParticleSSM::Optimize ParticleSSM::IO)
@@ -14,7 +17,7 @@ pssm_target_warnings(pssmOptimizeTestSupport)
 
 pssm_add_gtest(NAME OptimizeIntegrationTests
   SOURCES OptimizeRunTest.cxx FixedParticlesTest.cxx StepControlTest.cxx ScaleInvarianceTest.cxx
-  LIBS pssmOptimizeTestSupport
+  LIBS pssmOptimizeTestSupport nlohmann_json::nlohmann_json
   LABEL integration)
 
 pssm_add_gtest(NAME OptimizeReferenceTests

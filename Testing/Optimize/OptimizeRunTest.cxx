@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 #include "OptimizeTestSupport.h"
 #include "pssm/Common/Threads.h"
 #include "pssm/IO/ParticleFile.h"
@@ -70,9 +72,24 @@ TEST(OptimizeRun, HundredParticlesOnTheSurfaceWithAllOutputs) {
   const std::string log = readFileBytes(dir + "/out/energy.csv");
   EXPECT_EQ(log.rfind("phase,iteration,sampling_energy,correspondence_energy,total_energy,alpha,mean_step,rejected", 0), 0u);
   EXPECT_NE(log.find("\noptimize,11,"), std::string::npos);
-  const std::string json = readFileBytes(dir + "/out/optimize_summary.json");
-  EXPECT_NE(json.find("\"final_alpha\": 0.10000000000000001"), std::string::npos);  // alpha reaches its end
-  EXPECT_NE(json.find("\"number_of_particles\": \"100\""), std::string::npos);
+  const auto json = nlohmann::json::parse(readFileBytes(dir + "/out/optimize_summary.json"));
+  EXPECT_EQ(json.at("final_alpha").get<double>(), 0.1);  // alpha reaches its end, bit for bit
+  EXPECT_EQ(json.at("parameters").at("number_of_particles"), "100");
+  EXPECT_EQ(json.at("dimension"), 3);
+  EXPECT_EQ(json.at("shapes"), 4);
+  EXPECT_EQ(json.at("particles_per_domain"), nlohmann::json::array({100}));
+  ASSERT_EQ(json.at("phases").size(), s.phases.size());
+  long iterations = 0;
+  for (std::size_t i = 0; i < s.phases.size(); ++i) {
+    EXPECT_EQ(json["phases"][i].at("name"), s.phases[i].name);
+    EXPECT_EQ(json["phases"][i].at("iterations"), s.phases[i].iterations);
+    iterations += s.phases[i].iterations;
+  }
+  EXPECT_EQ(json.at("phases").back().at("name"), "optimize");
+  EXPECT_EQ(json.at("total_iterations").get<long>(), s.totalIterations);
+  EXPECT_EQ(json.at("total_iterations").get<long>(), iterations);
+  EXPECT_EQ(json.at("final_sampling_energy").get<double>(), s.finalSamplingEnergy);
+  EXPECT_EQ(json.at("final_coverage").get<double>(), s.finalCoverage);
 }
 
 TEST(OptimizeRun, ByteIdenticalForOneAndTwoThreads) {
@@ -164,7 +181,10 @@ TEST(OptimizeRun, InitializeOnlyAndPointFilesRestart) {
   o.showProgress = false;
   const RunSummary s = runOptimization(optimizeSettingsFrom(p), p, o);
   EXPECT_EQ(s.phases.size(), 7u);
-  EXPECT_TRUE(fs::exists(dir + "/out/initialize_summary.json"));
+  const auto summary = nlohmann::json::parse(readFileBytes(dir + "/out/initialize_summary.json"));
+  ASSERT_EQ(summary.at("phases").size(), 7u);
+  for (const auto& phase : summary["phases"]) EXPECT_NE(phase.at("name"), "optimize");
+  EXPECT_EQ(summary.at("parameters").at("output_points_prefix"), "v14/pts");
   // v1.4 outputs: <prefix>.<domain>.lpts / .wpts, the same points as the .particles files
   EXPECT_EQ(readFileBytes(dir + "/out/v14/pts.2.lpts"), readFileBytes(dir + "/out/ell2_local.particles"));
   EXPECT_EQ(readFileBytes(dir + "/out/v14/pts.2.wpts"), readFileBytes(dir + "/out/ell2_world.particles"));

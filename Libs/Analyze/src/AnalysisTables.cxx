@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "pssm/Analyze/Analysis.h"
 #include "pssm/Analyze/CorrespondenceError.h"
@@ -20,10 +21,12 @@ namespace fs = std::filesystem;
 namespace pssm {
 namespace {
 
-std::string num(double v) {
+double finite(double v) {
   if (!std::isfinite(v)) throw NumericalError("analysis output: a non-finite value would be written");
-  return formatDouble17(v);
+  return v;
 }
+
+std::string num(double v) { return formatDouble17(finite(v)); }
 
 std::string safeName(const std::string& s) {
   std::string o;
@@ -38,40 +41,24 @@ std::string csvField(const std::string& s) {
   return o + "\"";
 }
 
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
+using Json = nlohmann::ordered_json;  // keys in the order written
+
+// Numbers as JSON, refused when not finite (as num() does for the CSVs): JSON has no NaN or
+// infinity, and analysis.json never stands in for a value with null.
+Json array(const Vector& v) {
+  Json a = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(finite(v(i)));
+  return a;
 }
 
-std::string jsonArray(const Vector& v) {
-  std::string o = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) o += (i ? "," : "") + num(v(i));
-  return o + "]";
+Json rows(const Matrix& m) {
+  Json a = Json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(array(m.row(i).transpose()));
+  return a;
 }
 
-std::string jsonStrings(const std::vector<std::string>& v) {
-  std::string o = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) o += (i ? "," : "") + jsonString(v[i]);
-  return o + "]";
-}
-
-std::string jsonRows(const Matrix& m) {
-  std::string o = "[";
-  for (Eigen::Index i = 0; i < m.rows(); ++i) o += (i ? "," : "") + jsonArray(m.row(i).transpose());
-  return o + "]";
-}
+// Indented, UTF-8 kept as is; bytes that are not UTF-8 (a file name in another encoding) become U+FFFD.
+std::string dumpJson(const Json& j) { return j.dump(2, ' ', false, Json::error_handler_t::replace); }
 
 std::string sigmaName(double sigma) { return (sigma > 0 ? "+" : "") + formatDouble(sigma) + "sd"; }
 
@@ -211,13 +198,14 @@ std::string regressionTests(const AnalysisResults& r) {
   return o.str();
 }
 
-std::string curvesJson(const EvaluationCurves& c) {
-  Vector modes(Eigen::Index(c.modes.size()));
-  for (std::size_t i = 0; i < c.modes.size(); ++i) modes(Eigen::Index(i)) = c.modes[i];
-  return "{\"modes\":" + jsonArray(modes) + ",\"compactness\":" + jsonArray(c.compactness) +
-         ",\"compactness_se\":" + jsonArray(c.compactnessSe) + ",\"generalization\":" + jsonArray(c.generalization) +
-         ",\"generalization_se\":" + jsonArray(c.generalizationSe) + ",\"specificity\":" + jsonArray(c.specificity) +
-         ",\"specificity_se\":" + jsonArray(c.specificitySe) + "}";
+Json curvesJson(const EvaluationCurves& c) {
+  return {{"modes", c.modes},
+          {"compactness", array(c.compactness)},
+          {"compactness_se", array(c.compactnessSe)},
+          {"generalization", array(c.generalization)},
+          {"generalization_se", array(c.generalizationSe)},
+          {"specificity", array(c.specificity)},
+          {"specificity_se", array(c.specificitySe)}};
 }
 
 std::string correspondenceErrorTable(const CorrespondenceErrorResult& c) {
@@ -249,62 +237,87 @@ std::string correspondenceCoverageTable(const CorrespondenceErrorResult& c) {
   return o.str();
 }
 
+Json correspondenceErrorObject(const CorrespondenceErrorResult& c) {
+  if (!c.available) return nullptr;
+  return {{"shapes", c.shapes},
+          {"particles", c.particles},
+          {"ground_truth_points", c.groundTruthPoints},
+          {"mean_spacing", finite(c.meanSpacing)},
+          {"median", finite(c.median)},
+          {"p90", finite(c.p90)},
+          {"max", finite(c.max)},
+          {"mean", finite(c.mean)},
+          {"coverage_spacings", finite(c.coverageSpacings)},
+          {"uncovered_fraction_mean", finite(c.uncoveredFraction.mean())},
+          {"uncovered_fraction_max", finite(c.uncoveredFraction.maxCoeff())},
+          {"largest_gap_max", finite(c.largestGap.maxCoeff())},
+          {"subjects", c.subjectNames},
+          {"shape_error", array(c.shapeError)},
+          {"uncovered_fraction", array(c.uncoveredFraction)},
+          {"largest_gap", array(c.largestGap)},
+          {"particle_files", c.particleFiles},
+          {"ground_truth_files", c.groundTruthFiles},
+          {"transform_files", c.transformFiles}};
+}
+
 std::string summaryJson(const AnalysisResults& r) {
-  std::ostringstream o;
-  std::string perDomain = "[";
-  for (std::size_t d = 0; d < r.particlesPerDomain.size(); ++d)
-    perDomain += (d ? "," : "") + std::to_string(r.particlesPerDomain[d]);
-  perDomain += "]";
-  o << "{\n\"tool\":\"pssm-analyze\",\n\"shapes\":" << r.shapes.cols() << ",\n\"dims\":" << r.dims
-    << ",\n\"particles\":" << r.particles << ",\n\"domains_per_shape\":" << r.domainsPerShape
-    << ",\n\"particles_per_domain\":" << perDomain << ",\n\"subjects\":" << jsonStrings(r.subjectNames)
-    << ",\n\"point_files\":" << jsonStrings(r.subjectFiles) << ",\n\"group_labels\":" << jsonStrings(r.groupLabels)
-    << ",\n\"group_names\":" << jsonStrings(r.groupNames) << ",\n\"covariate_names\":" << jsonStrings(r.covariateNames)
-    << ",\n\"covariates\":" << jsonRows(r.covariates) << ",\n\"pca\":{\"eigenvalues\":" << jsonArray(r.eigenvalues)
-    << ",\"explained_variance\":" << jsonArray(r.explainedVariance)
-    << ",\"cumulative_variance\":" << jsonArray(r.cumulativeVariance) << ",\"scores\":" << jsonRows(r.scores)
-    << "},\n\"parallel_analysis\":{\"retained_modes\":" << r.parallelAnalysisModes
-    << ",\"threshold\":" << jsonArray(r.parallelAnalysisThreshold) << "},\n\"evaluation\":{\"primary\":"
-    << jsonString(r.evaluationPrimary) << ",\"reference\":" << curvesJson(r.evaluationReference)
-    << ",\"standard\":" << curvesJson(r.evaluationStandard) << "},\n\"pair_correction\":" << jsonString(r.pairCorrection)
-    << ",\n\"group_tests\":[";
-  for (std::size_t i = 0; i < r.groupComparisons.size(); ++i) {
-    const GroupComparison& c = r.groupComparisons[i];
-    o << (i ? ",\n" : "\n") << "{\"group_a\":" << jsonString(c.groupA) << ",\"group_b\":" << jsonString(c.groupB)
-      << ",\"n_a\":" << c.countA << ",\"n_b\":" << c.countB << ",\"modes_used\":" << c.modesUsed
-      << ",\"hotelling_t2\":" << num(c.hotellingT2) << ",\"f_statistic\":" << num(c.fStatistic)
-      << ",\"df1\":" << c.fDf1 << ",\"df2\":" << c.fDf2 << ",\"f_p_value\":" << num(c.fPValue)
-      << ",\"permutation_p_value\":" << num(c.permutationPValue) << ",\"permutations\":" << c.permutations
-      << ",\"adjusted_p_value\":" << num(c.permutationPValueAdjusted) << "}";
-  }
-  o << "],\n\"regressions\":[";
-  for (std::size_t i = 0; i < r.regressions.size(); ++i) {
-    const CovariateRegression& c = r.regressions[i];
-    o << (i ? ",\n" : "\n") << "{\"covariate\":" << jsonString(c.covariate) << ",\"r_squared\":" << num(c.rSquared)
-      << ",\"f_statistic\":" << num(c.fStatistic) << ",\"permutation_p_value\":" << num(c.permutationPValue)
-      << ",\"permutations\":" << c.permutations << "}";
-  }
-  o << "],\n\"correspondence_error\":" << correspondenceErrorJson(r.correspondenceError) << "\n}\n";
-  return o.str();
+  Json groupTests = Json::array();
+  for (const GroupComparison& c : r.groupComparisons)
+    groupTests.push_back({{"group_a", c.groupA},
+                          {"group_b", c.groupB},
+                          {"n_a", c.countA},
+                          {"n_b", c.countB},
+                          {"modes_used", c.modesUsed},
+                          {"hotelling_t2", finite(c.hotellingT2)},
+                          {"f_statistic", finite(c.fStatistic)},
+                          {"df1", c.fDf1},
+                          {"df2", c.fDf2},
+                          {"f_p_value", finite(c.fPValue)},
+                          {"permutation_p_value", finite(c.permutationPValue)},
+                          {"permutations", c.permutations},
+                          {"adjusted_p_value", finite(c.permutationPValueAdjusted)}});
+  Json regressions = Json::array();
+  for (const CovariateRegression& c : r.regressions)
+    regressions.push_back({{"covariate", c.covariate},
+                           {"r_squared", finite(c.rSquared)},
+                           {"f_statistic", finite(c.fStatistic)},
+                           {"permutation_p_value", finite(c.permutationPValue)},
+                           {"permutations", c.permutations}});
+  const Json summary = {
+      {"tool", "pssm-analyze"},
+      {"shapes", r.shapes.cols()},
+      {"dims", r.dims},
+      {"particles", r.particles},
+      {"domains_per_shape", r.domainsPerShape},
+      {"particles_per_domain", r.particlesPerDomain},
+      {"subjects", r.subjectNames},
+      {"point_files", r.subjectFiles},
+      {"group_labels", r.groupLabels},
+      {"group_names", r.groupNames},
+      {"covariate_names", r.covariateNames},
+      {"covariates", rows(r.covariates)},
+      {"pca",
+       {{"eigenvalues", array(r.eigenvalues)},
+        {"explained_variance", array(r.explainedVariance)},
+        {"cumulative_variance", array(r.cumulativeVariance)},
+        {"scores", rows(r.scores)}}},
+      {"parallel_analysis",
+       {{"retained_modes", r.parallelAnalysisModes}, {"threshold", array(r.parallelAnalysisThreshold)}}},
+      {"evaluation",
+       {{"primary", r.evaluationPrimary},
+        {"reference", curvesJson(r.evaluationReference)},
+        {"standard", curvesJson(r.evaluationStandard)}}},
+      {"pair_correction", r.pairCorrection},
+      {"group_tests", groupTests},
+      {"regressions", regressions},
+      {"correspondence_error", correspondenceErrorObject(r.correspondenceError)}};
+  return dumpJson(summary) + "\n";
 }
 
 }  // namespace
 
 std::string correspondenceErrorJson(const CorrespondenceErrorResult& c) {
-  if (!c.available) return "null";
-  std::ostringstream o;
-  o << "{\"shapes\":" << c.shapes << ",\"particles\":" << c.particles << ",\"ground_truth_points\":"
-    << c.groundTruthPoints << ",\"mean_spacing\":" << num(c.meanSpacing) << ",\"median\":" << num(c.median)
-    << ",\"p90\":" << num(c.p90) << ",\"max\":" << num(c.max) << ",\"mean\":" << num(c.mean)
-    << ",\"coverage_spacings\":" << num(c.coverageSpacings)
-    << ",\"uncovered_fraction_mean\":" << num(c.uncoveredFraction.mean())
-    << ",\"uncovered_fraction_max\":" << num(c.uncoveredFraction.maxCoeff())
-    << ",\"largest_gap_max\":" << num(c.largestGap.maxCoeff()) << ",\"subjects\":" << jsonStrings(c.subjectNames)
-    << ",\"shape_error\":" << jsonArray(c.shapeError) << ",\"uncovered_fraction\":" << jsonArray(c.uncoveredFraction)
-    << ",\"largest_gap\":" << jsonArray(c.largestGap) << ",\"particle_files\":" << jsonStrings(c.particleFiles)
-    << ",\"ground_truth_files\":" << jsonStrings(c.groundTruthFiles)
-    << ",\"transform_files\":" << jsonStrings(c.transformFiles) << "}";
-  return o.str();
+  return dumpJson(correspondenceErrorObject(c));
 }
 
 std::vector<std::string> writeCorrespondenceErrorTables(const CorrespondenceErrorResult& c, const std::string& dir) {

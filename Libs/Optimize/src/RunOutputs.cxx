@@ -1,7 +1,10 @@
 #include "RunOutputs.h"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "pssm/Common/AtomicFile.h"
 #include "pssm/IO/ParticleFile.h"
@@ -88,41 +91,39 @@ void writeTransforms(const ParticleSystem<D>& system, const std::string& path) {
 }
 
 namespace {
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (c == '\n') o += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) o += ' ';
-    else o += c;
-  }
-  return o + "\"";
-}
+using Json = nlohmann::ordered_json;  // keys in the order written: the file reads like the run
+
+// JSON has no NaN or infinity: a non-finite number (say, an energy of a run that diverged) is
+// written as null, so the summary stays valid JSON and reports what happened.
+Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 }  // namespace
 
 void writeSummary(const std::string& path, const Parameters& params, const RunSummary& s, int threads) {
-  std::ostringstream o;
-  o << "{\n  \"parameters\": {";
-  bool first = true;
-  for (const auto& spec : params.table().specs()) {
-    if (!params.has(spec.key)) continue;
-    o << (first ? "\n" : ",\n") << "    " << jsonString(spec.key) << ": " << jsonString(params.text(spec.key));
-    first = false;
-  }
-  o << "\n  },\n  \"dimension\": " << s.dimension << ",\n  \"shapes\": " << s.shapes
-    << ",\n  \"domains_per_shape\": " << s.domainsPerShape << ",\n  \"particles_per_domain\": [";
-  for (std::size_t i = 0; i < s.particles.size(); ++i) o << (i ? ", " : "") << s.particles[i];
-  o << "],\n  \"threads\": " << threads << ",\n  \"total_iterations\": " << s.totalIterations << ",\n  \"phases\": [";
-  for (std::size_t i = 0; i < s.phases.size(); ++i)
-    o << (i ? "," : "") << "\n    {\"name\": " << jsonString(s.phases[i].name)
-      << ", \"iterations\": " << s.phases[i].iterations << ", \"seconds\": " << formatDouble(s.phases[i].seconds)
-      << ", \"coverage\": " << formatDouble(s.phases[i].coverage)
-      << ", \"coverage_mean\": " << formatDouble(s.phases[i].coverageMean) << "}";
-  o << "\n  ],\n  \"final_sampling_energy\": " << formatDouble17(s.finalSamplingEnergy)
-    << ",\n  \"final_correspondence_energy\": " << formatDouble17(s.finalCorrespondenceEnergy)
-    << ",\n  \"final_alpha\": " << formatDouble17(s.finalAlpha)
-    << ",\n  \"final_coverage\": " << formatDouble(s.finalCoverage) << "\n}\n";
-  const std::string text = o.str();
+  Json parameters = Json::object();
+  for (const auto& spec : params.table().specs())
+    if (params.has(spec.key)) parameters[spec.key] = params.text(spec.key);
+  Json phases = Json::array();
+  for (const PhaseTiming& p : s.phases)
+    phases.push_back({{"name", p.name},
+                      {"iterations", p.iterations},
+                      {"seconds", number(p.seconds)},
+                      {"coverage", number(p.coverage)},
+                      {"coverage_mean", number(p.coverageMean)}});
+  const Json summary = {{"parameters", parameters},
+                        {"dimension", s.dimension},
+                        {"shapes", s.shapes},
+                        {"domains_per_shape", s.domainsPerShape},
+                        {"particles_per_domain", s.particles},
+                        {"threads", threads},
+                        {"total_iterations", s.totalIterations},
+                        {"phases", phases},
+                        {"final_sampling_energy", number(s.finalSamplingEnergy)},
+                        {"final_correspondence_energy", number(s.finalCorrespondenceEnergy)},
+                        {"final_alpha", number(s.finalAlpha)},
+                        {"final_coverage", number(s.finalCoverage)}};
+  // Strings that are not valid UTF-8 (a file name in another encoding) get U+FFFD rather than
+  // failing the run at its last step; valid UTF-8 is kept as is (no \u escapes).
+  const std::string text = summary.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
   writeFileAtomically(path, [&](std::ostream& out) { out << text; });
 }
 

@@ -74,7 +74,8 @@ CorrespondenceErrorResult correspondenceErrorFromFiles(const std::vector<std::st
 /// `correspondence_error.csv` (one row per particle) and `correspondence_coverage.csv` (one row
 /// per shape) written atomically into dir; returns their names.
 std::vector<std::string> writeCorrespondenceErrorTables(const CorrespondenceErrorResult& r, const std::string& dir);
-/// The summary as one JSON object (the "correspondence_error" entry of analysis.json).
+/// The summary as one JSON object (the "correspondence_error" entry of analysis.json), indented,
+/// without a final newline; "null" when !r.available. Throws NumericalError for a non-finite value.
 std::string correspondenceErrorJson(const CorrespondenceErrorResult& r);
 /// Two human-readable lines (median, p90, max; coverage).
 std::string correspondenceErrorSummary(const CorrespondenceErrorResult& r);

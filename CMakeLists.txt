@@ -59,7 +59,7 @@ if(PSSM_BUILD_TESTING)
 endif()
 
 # Components in dependency order (never upward).
-set(PSSM_COMPONENTS Common IO Image Mesh Alignment Statistics Groom Particles Optimize Analyze Generate)
+set(PSSM_COMPONENTS Common IO ImageIO MeshIO Image Mesh Alignment Statistics Groom Particles Optimize Analyze Generate)
 set(PSSM_BUILT_COMPONENTS "")
 foreach(c IN LISTS PSSM_COMPONENTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Libs/${c}/CMakeLists.txt)

@@ -1,6 +1,7 @@
 // Writes a particle file with ParticleSSM's IO library, reads it back and checks every
 // coordinate, reads a parameter file through a parameter table of its own, and round-trips a
-// small image (ImageIO.h brings ITK's headers along through the installed package).
+// transform file. It links ParticleSSM::IO only: no ITK or VTK on its compile or link line
+// (Testing/Consumer checks that). Images and meshes: see Examples/ConsumerImageMesh.
 // Exit code 0 when everything round-trips, 1 otherwise.
 #include <cmath>
 #include <filesystem>
@@ -9,7 +10,6 @@
 
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Version.h"
-#include "pssm/IO/ImageIO.h"
 #include "pssm/IO/ParticleFile.h"
 #include "pssm/IO/Parameters.h"
 
@@ -45,17 +45,13 @@ int main(int argc, char** argv) {
       std::cerr << "consumer: parameter file did not resolve to the particle file\n";
       return 1;
     }
-    auto image = pssm::FloatImage3::New();
-    pssm::FloatImage3::SizeType size = {{4, 3, 2}};
-    image->SetRegions(size);
-    image->Allocate();
-    image->FillBuffer(1.5f);
-    const double spacing[3] = {0.5, 1.0, 2.0};
-    image->SetSpacing(spacing);
-    pssm::writeImage<3>((dir / "block.nrrd").string(), image);
-    auto read = pssm::readImage<3>((dir / "block.nrrd").string());
-    if (read->GetSpacing()[2] != 2.0 || read->GetPixel({{3, 2, 1}}) != 1.5f) {
-      std::cerr << "consumer: image did not read back\n";
+    std::vector<pssm::Matrix4> transforms(2, pssm::Matrix4::Identity());
+    transforms[1](0, 3) = 1.0 / 3.0;
+    transforms[1](1, 1) = -M_PI;
+    pssm::writeTransformFile((dir / "transforms").string(), transforms);
+    const auto transformsBack = pssm::readTransformFile((dir / "transforms").string());
+    if (transformsBack.size() != 2 || transformsBack[1] != transforms[1]) {
+      std::cerr << "consumer: transforms did not read back identically\n";
       return 1;
     }
     std::cout << "consumer: ParticleSSM " << PSSM_VERSION_STRING << ": " << back.rows()

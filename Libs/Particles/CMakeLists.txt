@@ -2,6 +2,6 @@ file(GLOB PSSM_PARTICLES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/s
 pssm_add_component(NAME Particles
   SOURCES ${PSSM_PARTICLES_SOURCES}
   PUBLIC_DEPS ParticleSSM::Common ParticleSSM::Alignment
-  PRIVATE_DEPS ParticleSSM::IO)
+  PRIVATE_DEPS ParticleSSM::IO ParticleSSM::ImageIO)
 # ITK only inside the implicit-surface domain's .cxx (image reading, B-spline decomposition).
 pssm_link_itk(pssmParticles)

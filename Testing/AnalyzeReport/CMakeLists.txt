@@ -4,7 +4,7 @@ if(NOT TARGET pssmAnalyze)
 endif()
 pssm_add_gtest(NAME AnalyzeReportTests
   SOURCES ReconstructionTest.cxx PlotTest.cxx RenderTest.cxx ReportTest.cxx ReportTestData.cxx AnalysisJsonTest.cxx
-  LIBS ParticleSSM::Analyze ParticleSSM::IO tinyxml2::tinyxml2 nlohmann_json::nlohmann_json
+  LIBS ParticleSSM::Analyze ParticleSSM::IO ParticleSSM::MeshIO tinyxml2::tinyxml2 nlohmann_json::nlohmann_json
   LABEL unit)
 target_include_directories(AnalyzeReportTests PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Common)
 

@@ -4,6 +4,6 @@ pssm_add_gtest(NAME pssmGenerateTests
   LABEL unit)
 pssm_add_gtest(NAME pssmGenerateCliTests
   SOURCES GenerateCliTest.cxx
-  LIBS ParticleSSM::IO
+  LIBS ParticleSSM::IO ParticleSSM::ImageIO ParticleSSM::MeshIO
   LABEL integration)
 add_dependencies(pssmGenerateCliTests pssm-generate)

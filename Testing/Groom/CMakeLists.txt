@@ -1,4 +1,4 @@
-pssm_add_gtest(NAME pssmGroomTests SOURCES GroomTest.cxx GroomConfigTest.cxx Groom2DTest.cxx LIBS ParticleSSM::Groom)
+pssm_add_gtest(NAME pssmGroomTests SOURCES GroomTest.cxx GroomConfigTest.cxx Groom2DTest.cxx LIBS ParticleSSM::Groom ParticleSSM::MeshIO)
 pssm_link_itk(pssmGroomTests)
 target_include_directories(pssmGroomTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Image)
 
@@ -15,7 +15,7 @@ add_dependencies(pssmGroomRealDataTests pssm-groom)
 
 # End to end from pssm-generate cohorts (when that tool is part of the build).
 if(TARGET pssm-generate)
-  pssm_add_gtest(NAME pssmGroomGenerateTests SOURCES GroomGenerateTest.cxx LIBS ParticleSSM::Groom LABEL integration)
+  pssm_add_gtest(NAME pssmGroomGenerateTests SOURCES GroomGenerateTest.cxx LIBS ParticleSSM::Groom ParticleSSM::MeshIO LABEL integration)
   pssm_link_itk(pssmGroomGenerateTests)
   target_include_directories(pssmGroomGenerateTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Image)
   add_dependencies(pssmGroomGenerateTests pssm-groom pssm-generate)

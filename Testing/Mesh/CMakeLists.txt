@@ -20,19 +20,19 @@ endif()
 if(CGAL_FOUND)
   pssm_add_gtest(NAME pssmMeshCgalTests
     SOURCES MeshCgalTest.cxx
-    LIBS ParticleSSM::Mesh ParticleSSM::IO pssmMeshTestShapes pssmMeshCgalExact
+    LIBS ParticleSSM::Mesh ParticleSSM::MeshIO pssmMeshTestShapes pssmMeshCgalExact
     LABEL integration)
   # Done-when accuracy on the ~40k icosphere and the femur (CGAL exact takes minutes): slow.
   pssm_add_gtest(NAME pssmMeshSlowTests
     SOURCES MeshSlowTest.cxx
-    LIBS ParticleSSM::Mesh ParticleSSM::IO pssmMeshTestShapes pssmMeshCgalExact
+    LIBS ParticleSSM::Mesh ParticleSSM::MeshIO pssmMeshTestShapes pssmMeshCgalExact
     LABEL slow)
 endif()
 
 # pssm-geodesics command line (exit codes, CSV format, VTK arrays).
 pssm_add_gtest(NAME pssmGeodesicsToolTests
   SOURCES GeodesicsToolTest.cxx
-  LIBS ParticleSSM::Mesh ParticleSSM::IO pssmMeshTestShapes
+  LIBS ParticleSSM::Mesh ParticleSSM::IO ParticleSSM::MeshIO pssmMeshTestShapes
   LABEL integration)
 add_dependencies(pssmGeodesicsToolTests pssm-geodesics)
 if(TARGET pssm-generate)

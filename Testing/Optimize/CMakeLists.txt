@@ -11,7 +11,7 @@ target_include_directories(OptimizeUnitTests PRIVATE ${PROJECT_SOURCE_DIR}/Libs/
                                                    ${PROJECT_SOURCE_DIR}/Testing/Common)
 
 add_library(pssmOptimizeTestSupport STATIC OptimizeTestSupport.cxx)
-target_link_libraries(pssmOptimizeTestSupport PUBLIC ParticleSSM::Optimize ParticleSSM::IO)
+target_link_libraries(pssmOptimizeTestSupport PUBLIC ParticleSSM::Optimize ParticleSSM::IO ParticleSSM::ImageIO)
 pssm_link_itk(pssmOptimizeTestSupport)
 pssm_target_warnings(pssmOptimizeTestSupport)
 

@@ -1,6 +1,6 @@
 pssm_add_gtest(NAME ParticlesTests
   SOURCES DomainTest.cxx ConstraintsTest.cxx NeighborhoodTest.cxx ParticleSystemTest.cxx
-  LIBS ParticleSSM::Particles ParticleSSM::IO
+  LIBS ParticleSSM::Particles ParticleSSM::IO ParticleSSM::ImageIO
   LABEL unit)
 
 # Benchmark (not a test): per-particle domain operations and neighbour queries.

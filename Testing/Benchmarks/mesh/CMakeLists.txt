@@ -4,7 +4,7 @@
 find_package(CGAL QUIET)
 if(CGAL_FOUND)
   add_executable(pssm-bench-geodesics GeodesicsBenchmark.cxx)
-  target_link_libraries(pssm-bench-geodesics PRIVATE ParticleSSM::Mesh ParticleSSM::IO pssmMeshTestShapes
+  target_link_libraries(pssm-bench-geodesics PRIVATE ParticleSSM::Mesh ParticleSSM::MeshIO pssmMeshTestShapes
                         pssmMeshCgalExact)
   target_compile_definitions(pssm-bench-geodesics PRIVATE PSSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/data/reference")
   pssm_target_warnings(pssm-bench-geodesics)

@@ -42,6 +42,8 @@ if(NOT TARGET tinyxml2::tinyxml2)
                         INTERFACE_INCLUDE_DIRECTORIES ${TINYXML2_INCLUDE_DIR})
 endif()
 find_package(CLI11 CONFIG REQUIRED)
+# Header-only; used in .cxx files only (JSON outputs and the tests that read them back).
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta
              ITKImageGrid ITKImageFilterBase ITKThresholding ITKAntiAlias ITKDistanceMap ITKSmoothing
              ITKConnectedComponents ITKLabelMap ITKImageStatistics ITKBinaryMathematicalMorphology
@@ -57,7 +59,7 @@ if(PSSM_BUILD_TESTING)
 endif()
 
 # Components in dependency order (never upward).
-set(PSSM_COMPONENTS Common IO Image Mesh Alignment Statistics Groom Particles Optimize Analyze Generate)
+set(PSSM_COMPONENTS Common IO ImageIO MeshIO Image Mesh Alignment Statistics Groom Particles Optimize Analyze Generate)
 set(PSSM_BUILT_COMPONENTS "")
 foreach(c IN LISTS PSSM_COMPONENTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Libs/${c}/CMakeLists.txt)

@@ -5,7 +5,8 @@
 #    ParticleSSM::IO, ::MeshIO, ... gets no ITK or VTK, one of ::ImageIO, ::Image or ::Groom gets
 #    ITK (and no VTK)
 # 4. every example in `examples` below configures, builds and runs against the prefix, prints
-#    what it should, and its binary names (readelf -d) and loads (ldd) no library it must not
+#    what it should, and its binary names (readelf -d) and loads (ldd) no library it must not;
+#    Examples/LibraryOptimize's particles equal pssm-optimize's on the same settings, byte for byte
 # 5. asking for a component that does not exist fails at find_package
 foreach(v BUILD_DIR SOURCE_DIR WORK_DIR LIBDIR GENERATOR CXX)
   if(NOT DEFINED ${v})
@@ -121,6 +122,21 @@ set(itk_or_vtk "lib(ITK|itk|vtk)")
 consume(Consumer consumer "particles read back identically" "${itk_or_vtk}" "${itk_or_vtk}")
 # Images and meshes: ITK on the link line (ImageIO's header needs it), VTK only behind MeshIO.
 consume(ConsumerImageMesh consumer-image-mesh "image and mesh read back identically" "libvtk" "")
+# The optimizer as a library (in-memory domains, the public Schedule): no ITK or VTK linked into
+# the program; its particles are byte-identical to pssm-optimize's with the same settings.
+consume(LibraryOptimize library-optimize "library-optimize: 4 shapes, 48 particles" "${itk_or_vtk}" "")
+set(lo ${WORK_DIR}/run/LibraryOptimize)
+run("pssm-optimize on Examples/LibraryOptimize's settings" ${prefix}/bin/pssm-optimize ${lo}/cli/params.xml -q)
+foreach(k 0 1 2 3)
+  foreach(kind local world)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${lo}/library/ell${k}_${kind}.particles
+                            ${lo}/cli/out/ell${k}_${kind}.particles RESULT_VARIABLE differ)
+    if(NOT differ EQUAL 0)
+      message(FATAL_ERROR "Examples/LibraryOptimize: ell${k}_${kind}.particles differs from pssm-optimize's")
+    endif()
+  endforeach()
+endforeach()
+message(STATUS "Examples/LibraryOptimize: 8 particle files byte-identical to pssm-optimize's")
 
 # 5. A missing component must be refused by the package config.
 file(WRITE ${WORK_DIR}/missing/CMakeLists.txt

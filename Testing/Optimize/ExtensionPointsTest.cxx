@@ -132,3 +132,40 @@ TEST(ExtensionPoints, RegistriesAnswerByName) {
               std::string::npos);
   }
 }
+
+// A solver status reaches the iteration record: Procrustes capped at one iteration with a zero
+// tolerance reports that it did not converge; with its defaults it converges.
+TEST(ExtensionPoints, ProcrustesStatusIsReported) {
+  ParticleSystem<3> ps(3, 1);
+  for (int s = 0; s < 3; ++s) ps.setDomain(s, std::make_shared<test::GeodesicSphereDomain>(5.0 + s));
+  ScheduleOptions o;
+  o.numberOfParticles = {16};
+  o.iterationsPerSplit = 10;
+  o.optimizationIterations = 0;
+  Schedule<3> schedule(ps, o);
+  schedule.run();
+  PhaseSettings phase;
+  phase.iterations = 2;
+  phase.procrustesInterval = 1;
+  phase.procrustes.maxIterations = 1;
+  phase.procrustes.tolerance = 0;
+  Optimizer<3>& opt = schedule.optimizer();
+  std::vector<IterationRecord> recs;
+  opt.startPhase(phase);
+  opt.run(phase, [&](const IterationRecord& r) {
+    recs.push_back(r);
+    return true;
+  });
+  ASSERT_EQ(recs.size(), 2u);
+  EXPECT_TRUE(recs[0].procrustesRan);
+  EXPECT_FALSE(recs[0].procrustesConverged);
+  phase.procrustes = PhaseSettings::defaultPhaseProcrustes();
+  recs.clear();
+  opt.startPhase(phase);
+  opt.run(phase, [&](const IterationRecord& r) {
+    recs.push_back(r);
+    return true;
+  });
+  EXPECT_TRUE(recs[0].procrustesRan);
+  EXPECT_TRUE(recs[0].procrustesConverged);
+}

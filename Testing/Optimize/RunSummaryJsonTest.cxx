@@ -47,6 +47,7 @@ RunSummary sampleSummary() {
   s.finalCorrespondenceEnergy = 3.0e300;
   s.finalAlpha = 0.1;
   s.finalCoverage = 2.0 / 3.0;
+  s.notConverged = {{"procrustes", "init3", 7}, {"initial_alignment", kAwkward, 100}};
   return s;
 }
 
@@ -67,7 +68,7 @@ TEST(RunSummaryJson, WritesEveryKeyInOrderAndReadsBackExactly) {
   EXPECT_EQ(keys, (std::vector<std::string>{"parameters", "dimension", "shapes", "domains_per_shape",
                                             "particles_per_domain", "threads", "total_iterations", "phases",
                                             "final_sampling_energy", "final_correspondence_energy", "final_alpha",
-                                            "final_coverage"}));
+                                            "final_coverage", "not_converged"}));
   // parameters: every key of the table, as text, in table order
   const auto& params = j.at("parameters");
   ASSERT_EQ(params.size(), 3u);
@@ -95,6 +96,11 @@ TEST(RunSummaryJson, WritesEveryKeyInOrderAndReadsBackExactly) {
   EXPECT_EQ(j.at("final_correspondence_energy").get<double>(), s.finalCorrespondenceEnergy);
   EXPECT_EQ(j.at("final_alpha").get<double>(), 0.1);
   EXPECT_EQ(j.at("final_coverage").get<double>(), 2.0 / 3.0);
+  ASSERT_EQ(j.at("not_converged").size(), 2u);
+  EXPECT_EQ(j["not_converged"][0].at("what"), "procrustes");
+  EXPECT_EQ(j["not_converged"][0].at("where"), "init3");
+  EXPECT_EQ(j["not_converged"][0].at("count"), 7);
+  EXPECT_EQ(j["not_converged"][1].at("where").get<std::string>(), kAwkward);
 
   // Escapes as JSON spells them; UTF-8 kept as is.
   const std::string text = slurp(dir / "optimize_summary.json");

@@ -109,6 +109,9 @@ void writeSummary(const std::string& path, const Parameters& params, const RunSu
                       {"seconds", number(p.seconds)},
                       {"coverage", number(p.coverage)},
                       {"coverage_mean", number(p.coverageMean)}});
+  Json notConverged = Json::array();
+  for (const ConvergenceIssue& c : s.notConverged)
+    notConverged.push_back({{"what", c.what}, {"where", c.detail}, {"count", c.count}});
   const Json summary = {{"parameters", parameters},
                         {"dimension", s.dimension},
                         {"shapes", s.shapes},
@@ -120,7 +123,8 @@ void writeSummary(const std::string& path, const Parameters& params, const RunSu
                         {"final_sampling_energy", number(s.finalSamplingEnergy)},
                         {"final_correspondence_energy", number(s.finalCorrespondenceEnergy)},
                         {"final_alpha", number(s.finalAlpha)},
-                        {"final_coverage", number(s.finalCoverage)}};
+                        {"final_coverage", number(s.finalCoverage)},
+                        {"not_converged", notConverged}};
   // Strings that are not valid UTF-8 (a file name in another encoding) get U+FFFD rather than
   // failing the run at its last step; valid UTF-8 is kept as is (no \u escapes).
   const std::string text = summary.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";

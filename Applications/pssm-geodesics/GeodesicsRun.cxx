@@ -70,7 +70,12 @@ int run(const RunOptions& o) {
   if (o.mode == "landmarks") {
     const auto landmarks = readPoints(o.landmarks);
     std::vector<SurfacePoint> placed;
-    fields = landmarkDistances(fim, mesh, landmarks, o.fim, &placed);
+    std::vector<FimStatistics> stats;
+    fields = landmarkDistances(fim, mesh, landmarks, o.fim, &placed, &stats);
+    for (size_t k = 0; k < stats.size(); ++k)
+      if (!stats[k].converged)
+        log::warning(o.mesh + ": the distance to landmark " + std::to_string(k) + " did not converge in " +
+                     std::to_string(stats[k].sweeps) + " sweeps");
     for (size_t k = 0; k < landmarks.size(); ++k) {
       names.push_back("landmark_" + std::to_string(k));
       const double off = (surfacePosition(mesh, placed[k]) - landmarks[k]).norm();
@@ -83,7 +88,12 @@ int run(const RunOptions& o) {
     points.vertices = o.sourceVertices;
     if (!o.sourcePoints.empty())
       for (const auto& p : readPoints(o.sourcePoints)) points.points.push_back(closestSurfacePoint(mesh, p));
-    if (!points.vertices.empty() || !points.points.empty()) field = fim.solve(points, o.fim);
+    if (!points.vertices.empty() || !points.points.empty()) {
+      FimStatistics st;
+      field = fim.solve(points, o.fim, &st);
+      if (!st.converged)
+        log::warning(o.mesh + ": the distance field did not converge in " + std::to_string(st.sweeps) + " sweeps");
+    }
     auto takeMin = [&](const std::vector<double>& other) {
       for (int i = 0; i < n; ++i) field[i] = std::min(field[i], other[i]);
     };

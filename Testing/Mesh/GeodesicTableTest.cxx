@@ -148,6 +148,27 @@ TEST_F(SmallSphereTable, DeterministicForAnyThreadCount) {
   }
 }
 
+// Solver statuses are kept: a sweep cap too small to converge is reported by the table and by
+// the batch solve; the default options converge everywhere.
+TEST_F(SmallSphereTable, ConvergenceStatusIsReported) {
+  EXPECT_TRUE(table_->converged());
+  EXPECT_EQ(table_->unconvergedRows(), 0);
+  FimOptions capped;
+  capped.maxSweeps = 1;
+  const GeodesicTable t = GeodesicTable::build(*fim_, dmax_, capped);
+  EXPECT_FALSE(t.converged());
+  EXPECT_EQ(t.unconvergedRows(), fim_->numVertices());  // one sweep never reaches 6 edges out
+  std::vector<FimStatistics> stats;
+  fim_->solveBatch({GeodesicSources::vertex(0), GeodesicSources::vertex(7)}, capped, &stats);
+  ASSERT_EQ(stats.size(), 2u);
+  EXPECT_FALSE(stats[0].converged);
+  EXPECT_EQ(stats[1].sweeps, 1);
+  fim_->solveBatch({GeodesicSources::vertex(0)}, {}, &stats);
+  ASSERT_EQ(stats.size(), 1u);
+  EXPECT_TRUE(stats[0].converged);
+  EXPECT_GT(stats[0].sweeps, 1);
+}
+
 TEST_F(SmallSphereTable, PointToPointSchemes) {
   const SurfaceDistance sd(*mesh_, *table_);
   const double h = fim_->meanEdgeLength();

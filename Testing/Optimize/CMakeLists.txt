@@ -4,6 +4,7 @@ endif()
 pssm_add_gtest(NAME OptimizeUnitTests
   SOURCES SurfaceEntropyTest.cxx ShapeSpaceTermsTest.cxx OptimizeParametersTest.cxx ConsensusSplitTest.cxx
           CoverageTest.cxx SurfaceAlignmentTest.cxx ExtensionPointsTest.cxx RunSummaryJsonTest.cxx
+          CorrespondenceFeaturesTest.cxx
   LIBS ParticleSSM::Optimize nlohmann_json::nlohmann_json
   LABEL unit)
 # RunSummaryJsonTest calls the summary writer, an internal of Optimize (src/RunOutputs.h).

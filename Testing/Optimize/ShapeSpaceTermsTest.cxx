@@ -53,7 +53,6 @@ TEST(EnsembleEntropy, DualAndPrimalAgree) {
   EXPECT_NEAR(ea.energy, eb.energy, 1e-10);
   EXPECT_NEAR((ea.gradient - eb.gradient.topRows(6)).norm(), 0.0, 1e-10);
   EXPECT_NEAR((ea.curvature - eb.curvature).norm(), 0.0, 1e-10);
-  EXPECT_NEAR(ea.minEigenvalue, eb.minEigenvalue, 1e-12);
 }
 
 TEST(EnsembleEntropy, CurvatureIsDiagonalOfRegularizedInverse) {

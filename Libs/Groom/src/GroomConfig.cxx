@@ -1,3 +1,4 @@
+#include "pssm/Common/FileNames.h"
 #include "pssm/Groom/GroomConfig.h"
 
 #include <fnmatch.h>
@@ -195,7 +196,7 @@ GroomSetup loadNativeGroom(const std::string& path) {
   } else {
     for (const auto& in : setup.job.inputs)
       setup.job.outputs.push_back(
-          (fs::path(outDir) / (subjectName(in) + job.getString("output_suffix") + job.getString("output_extension"))).string());
+          (fs::path(outDir) / (subjectStem(in) + job.getString("output_suffix") + job.getString("output_extension"))).string());
   }
   setup.job.reportPath = job.getString("report").empty() ? (fs::path(outDir) / "groom_report.csv").string() : job.getPath("report");
   if (!job.getString("transform_file").empty()) setup.job.cohortTransformFile = job.getPath("transform_file");

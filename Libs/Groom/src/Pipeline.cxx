@@ -1,3 +1,4 @@
+#include "pssm/Common/FileNames.h"
 #include "pssm/Groom/Pipeline.h"
 
 #include <algorithm>
@@ -67,18 +68,9 @@ unsigned cohortDimension(const std::vector<unsigned>& dimensions) {
   return twos > threes ? 2u : 3u;
 }
 
-std::string subjectName(const std::string& path) {
-  std::string n = fs::path(path).filename().string();
-  for (const char* ext : {".nii.gz", ".nrrd", ".nhdr", ".nii", ".mha", ".mhd"}) {
-    const std::string e(ext);
-    if (n.size() > e.size() && n.compare(n.size() - e.size(), e.size(), e) == 0) return n.substr(0, n.size() - e.size());
-  }
-  return fs::path(n).stem().string();
-}
-
 std::string companionPath(const std::string& output, const std::string& suffix) {
   const std::string dir = fs::path(output).parent_path().string();
-  const std::string base = subjectName(output) + suffix;
+  const std::string base = subjectStem(output) + suffix;
   return dir.empty() ? base : (fs::path(dir) / base).string();
 }
 
@@ -142,7 +134,7 @@ std::vector<std::string> subjectNames(const std::vector<std::string>& inputs) {
   std::vector<std::string> names(inputs.size());
   std::map<std::string, int> seen;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
-    names[i] = subjectName(inputs[i]);
+    names[i] = subjectStem(inputs[i]);
     if (seen[names[i]]++) names[i] += "#" + std::to_string(i + 1);
   }
   return names;

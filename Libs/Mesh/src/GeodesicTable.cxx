@@ -44,6 +44,7 @@ GeodesicTable GeodesicTable::build(const MeshFIM& fim, double maxDistance, const
   std::vector<std::vector<uint16_t>> blockWords(nBlocks);
   std::vector<std::vector<uint64_t>> blockRowLen(nBlocks);
   std::vector<size_t> blockPairs(nBlocks, 0);
+  std::vector<int> blockUnconverged(nBlocks, 0);
 #pragma omp parallel
   {
     MeshFIM::Workspace ws;
@@ -54,9 +55,13 @@ GeodesicTable GeodesicTable::build(const MeshFIM& fim, double maxDistance, const
       auto& lens = blockRowLen[b];
       for (int i = b * blockSize; i < std::min(n, (b + 1) * blockSize); ++i) {
         entries.clear();
-        fim.solveSparse(GeodesicSources::vertex(i), o, ws, [&](int j, double d) {
-          if (j < i) entries.emplace_back(j, t.encode(d));
-        });
+        FimStatistics st;
+        fim.solveSparse(
+            GeodesicSources::vertex(i), o, ws, [&](int j, double d) {
+              if (j < i) entries.emplace_back(j, t.encode(d));
+            },
+            &st);
+        blockUnconverged[b] += st.converged ? 0 : 1;
         const size_t before = words.size();
         t.appendRow(i, entries, words);
         lens.push_back(words.size() - before);
@@ -72,6 +77,7 @@ GeodesicTable GeodesicTable::build(const MeshFIM& fim, double maxDistance, const
     t.words_.insert(t.words_.end(), blockWords[b].begin(), blockWords[b].end());
     for (uint64_t len : blockRowLen[b]) t.rowStart_.push_back(t.rowStart_.back() + len);
     t.numPairs_ += blockPairs[b];
+    t.unconvergedRows_ += blockUnconverged[b];
     std::vector<uint16_t>().swap(blockWords[b]);
   }
   return t;

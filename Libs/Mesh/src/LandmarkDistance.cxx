@@ -18,7 +18,8 @@ void checkMesh(const MeshFIM& fim, const TriangleMesh& mesh, const char* what) {
 
 std::vector<std::vector<double>> landmarkDistances(const MeshFIM& fim, const TriangleMesh& mesh,
                                                    const std::vector<Eigen::Vector3d>& landmarks,
-                                                   const FimOptions& options, std::vector<SurfacePoint>* placed) {
+                                                   const FimOptions& options, std::vector<SurfacePoint>* placed,
+                                                   std::vector<FimStatistics>* stats) {
   checkMesh(fim, mesh, "landmark distances");
   std::vector<GeodesicSources> sources(landmarks.size());
   std::vector<SurfacePoint> points(landmarks.size());
@@ -29,7 +30,7 @@ std::vector<std::vector<double>> landmarkDistances(const MeshFIM& fim, const Tri
     sources[i] = GeodesicSources::point(points[i]);
   }
   if (placed) *placed = points;
-  return fim.solveBatch(sources, options);
+  return fim.solveBatch(sources, options, stats);
 }
 
 namespace {

@@ -209,8 +209,10 @@ std::vector<double> MeshFIM::solve(const GeodesicSources& sources, const FimOpti
 }
 
 std::vector<std::vector<double>> MeshFIM::solveBatch(const std::vector<GeodesicSources>& sources,
-                                                     const FimOptions& options) const {
+                                                     const FimOptions& options,
+                                                     std::vector<FimStatistics>* stats) const {
   std::vector<std::vector<double>> out(sources.size());
+  if (stats) stats->assign(sources.size(), FimStatistics{});
   const long n = static_cast<long>(sources.size());
   std::string firstError;
   bool failed = false;
@@ -220,7 +222,7 @@ std::vector<std::vector<double>> MeshFIM::solveBatch(const std::vector<GeodesicS
 #pragma omp for schedule(dynamic, 1)
     for (long i = 0; i < n; ++i) {
       try {
-        run(sources[i], options, ws, nullptr);
+        run(sources[i], options, ws, stats ? &(*stats)[std::size_t(i)] : nullptr);
         out[i] = ws.T;
         reset(ws);
       } catch (const std::exception& e) {

@@ -11,13 +11,6 @@
 namespace pssm {
 
 namespace {
-template <unsigned D>
-MatrixD<D> rotationOf(const TransformD<D>& T) {
-  const MatrixD<D> A = T.template topLeftCorner<int(D), int(D)>();
-  const double s = std::pow(std::abs(A.determinant()), 1.0 / double(D));
-  return s > 0 ? MatrixD<D>(A / s) : MatrixD<D>::Identity();
-}
-
 /// v made tangent to the unit normal n and normalized; any unit tangent when v is along n.
 template <unsigned D>
 PointD<D> tangentPart(const PointD<D>& v, const PointD<D>& n) {
@@ -39,7 +32,7 @@ SplitReport consensusSplit(ParticleSystem<D>& system, int d, int count, std::uin
   if (count < 1 || count > n)
     throw InvalidArgument("split: cannot split " + std::to_string(count) + " of " + std::to_string(n) + " particles");
   std::vector<MatrixD<D>> rot(static_cast<std::size_t>(N));
-  for (int s = 0; s < N; ++s) rot[std::size_t(s)] = rotationOf<D>(system.localToWorld(s));
+  for (int s = 0; s < N; ++s) rot[std::size_t(s)] = similarityRotation<D>(system.localToWorld(s).template topLeftCorner<int(D), int(D)>());
   std::vector<PositionsD<D>> all(static_cast<std::size_t>(system.numDomains()));
   for (int dom = 0; dom < system.numDomains(); ++dom) all[std::size_t(dom)] = system.localPositions(dom);
   SplitReport report;

@@ -18,10 +18,7 @@ template <unsigned D>
 void NormalFeature<D>::evaluate(const ParticleSystem<D>& system, int dom, int i, Eigen::Ref<Vector> f,
                                 Eigen::Ref<Matrix> J) const {
   const auto T = system.localToWorld(system.shapeOf(dom));
-  const MatrixD<D> A = T.template topLeftCorner<int(D), int(D)>();
-  // rotation part of a similarity: A / (|det A|^(1/D))
-  const double s = std::pow(std::abs(A.determinant()), 1.0 / double(D));
-  const MatrixD<D> R = s > 0 ? MatrixD<D>(A / s) : MatrixD<D>::Identity();
+  const MatrixD<D> R = similarityRotation<D>(T.template topLeftCorner<int(D), int(D)>());
   const PointD<D> x = system.localPosition(dom, i);
   const auto& domain = system.domain(dom);
   f = scale_ * (R * domain.normal(x));
@@ -46,13 +43,17 @@ void FeatureShapeMatrix<D>::build(const ParticleSystem<D>& system) {
   const int N = system.numShapes(), dps = system.domainsPerShape();
   const int rows = system.particlesPerShape() * rowsPerParticle_;
   Y_.resize(rows, N);
-  J_.assign(std::size_t(system.numDomains()), {});
+  // Jacobian storage is kept between builds (reallocated only when the counts change): no heap
+  // allocation per particle per iteration.
+  J_.resize(std::size_t(system.numDomains()));
 #pragma omp parallel for schedule(dynamic, 1)
   for (int s = 0; s < N; ++s) {
     for (int d = 0; d < dps; ++d) {
       const int dom = system.domainIndex(s, d), n = system.numParticles(d);
       auto& Js = J_[std::size_t(dom)];
-      Js.assign(std::size_t(n), Matrix(rowsPerParticle_, int(D)));
+      Js.resize(std::size_t(n));
+      for (auto& J : Js)
+        if (J.rows() != rowsPerParticle_ || J.cols() != int(D)) J.resize(rowsPerParticle_, int(D));
       for (int i = 0; i < n; ++i) {
         int r = rowOf(system, d, i), local = 0;
         for (const auto& f : features_) {

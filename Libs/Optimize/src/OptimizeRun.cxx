@@ -1,3 +1,4 @@
+#include "pssm/Common/FileNames.h"
 #include "pssm/Optimize/OptimizeRun.h"
 
 #include <algorithm>
@@ -19,16 +20,6 @@
 namespace fs = std::filesystem;
 
 namespace pssm {
-
-std::string inputStem(const std::string& path) {
-  std::string name = fs::path(path).filename().string();
-  for (const char* ext : {".nii.gz", ".nrrd", ".nhdr", ".nii", ".mha", ".mhd", ".vtk", ".ply"}) {
-    const std::string e = ext;
-    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0)
-      return name.substr(0, name.size() - e.size());
-  }
-  return fs::path(name).stem().string();
-}
 
 namespace {
 
@@ -114,7 +105,7 @@ void Run<D>::setup() {
   so.initialAlignment = so.initialAlignment && s_.transformFile.empty();  // given transforms are the alignment
   schedule_ = std::make_unique<Schedule<D>>(*system_, so, opt_.initializeOnly);
   std::vector<std::string> names;
-  for (const auto& in : s_.inputs) names.push_back(inputStem(in));
+  for (const auto& in : s_.inputs) names.push_back(subjectStem(in));
   schedule_->setDomainNames(names);
   for (const auto& [dom, i] : s_.fixedLandmarks) {
     if (i < 0 || i >= system_->numParticles(system_->typeOf(dom)))

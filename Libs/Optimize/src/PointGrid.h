@@ -100,13 +100,4 @@ struct SampleIndex {
   int nearest(const PointD<D>& x) const { return grid->nearest(x).second; }
 };
 
-/// Rotation angle in degrees of the rotation part of a similarity's linear part A (scale removed).
-template <unsigned D>
-double rotationDegrees(const MatrixD<D>& A) {
-  const double sc = std::pow(std::abs(A.determinant()), 1.0 / double(D));
-  const MatrixD<D> R = A / sc;
-  const double c = std::max(-1.0, std::min(1.0, D == 3 ? (R.trace() - 1.0) / 2.0 : R.trace() / 2.0));
-  return std::acos(c) * 180.0 / 3.14159265358979323846;
-}
-
 }  // namespace pssm::detail

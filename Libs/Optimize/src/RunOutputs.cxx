@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pssm/Common/FileNames.h"
 #include "pssm/Common/AtomicFile.h"
 #include "pssm/IO/ParticleFile.h"
 
@@ -38,7 +39,7 @@ void writeParticleFiles(const ParticleSystem<D>& system, const std::vector<std::
                         std::vector<std::string>* worldFiles) {
   fs::create_directories(dir);
   for (int dom = 0; dom < system.numDomains(); ++dom) {
-    const std::string stem = (fs::path(dir) / inputStem(inputs[std::size_t(dom)])).string();
+    const std::string stem = (fs::path(dir) / subjectStem(inputs[std::size_t(dom)])).string();
     const PointMatrix local = system.localPositions(dom);
     const PointMatrix world = system.worldPositions(dom);
     for (const auto& in : inputs) {

@@ -298,9 +298,9 @@ void Schedule<D>::placeAlignedFirstParticles() {
     system_.setProcrustesTransform(sh, al.toReference[std::size_t(sh)]);
     worst = std::max(worst, al.rms[std::size_t(sh)]);
     const MatrixD<D> A = al.toReference[std::size_t(sh)].template topLeftCorner<int(D), int(D)>();
-    const double sc = std::pow(std::abs(A.determinant()), 1.0 / double(D));
+    const double sc = similarityScale<D>(A);
     const std::string name = nameOf(system_.domainIndex(sh, 0));
-    log::debug(name + ": aligned by " + formatDouble(detail::rotationDegrees<D>(A)) + " degrees, scale " +
+    log::debug(name + ": aligned by " + formatDouble(rotationDegrees<D>(A)) + " degrees, scale " +
                formatDouble(sc) + ", RMS " + formatDouble(al.rms[std::size_t(sh)]));
     if (!al.converged[std::size_t(sh)]) {
       log::warning(name + ": initial surface alignment did not converge in " +

@@ -56,7 +56,6 @@ void EnsembleEntropyTerm::evaluate(const Matrix& Y, double alpha, ShapeSpaceEval
     out.energy = 0;
     out.gradient = Matrix::Zero(rows, N);
     out.curvature = Vector::Zero(N);
-    out.minEigenvalue = alpha;
     return;
   }
   const double scale = 1.0 / double(N - 1);
@@ -73,7 +72,6 @@ void EnsembleEntropyTerm::evaluate(const Matrix& Y, double alpha, ShapeSpaceEval
     out.gradient = deterministicProduct(R, P);
     out.curvature = P.diagonal();
     energy = (lam.array() + alpha).log().sum();
-    out.minEigenvalue = lam.minCoeff() + alpha;
   } else {
     // primal (few rows): C = R R^T/(N-1), gradient (C + alpha I)^-1 R
     Matrix C = deterministicProduct(R, R.transpose()) * scale;
@@ -89,7 +87,6 @@ void EnsembleEntropyTerm::evaluate(const Matrix& Y, double alpha, ShapeSpaceEval
     out.curvature.resize(N);
     for (Eigen::Index n = 0; n < N; ++n) out.curvature[n] = (1.0 - scale * R.col(n).dot(QR.col(n))) / alpha;
     energy = (lam.array() + alpha).log().sum() + double(N - rows) * std::log(alpha);
-    out.minEigenvalue = (rows < N ? 0.0 : lam.minCoeff()) + alpha;
   }
   out.energy = 0.5 * double(N - 1) * energy;
   model_->residualGradientToShape(out.gradient);
@@ -107,7 +104,6 @@ void MeanEnergyTerm::evaluate(const Matrix& Y, double, ShapeSpaceEvaluation& out
   out.gradient = residual_;
   model_->residualGradientToShape(out.gradient);
   out.curvature = Vector::Ones(Y.cols());
-  out.minEigenvalue = 0;
 }
 
 double regularizationAt(int t, int T, int k, double start, double end) {

@@ -177,7 +177,7 @@ SurfaceAlignmentResult<D> alignSurfaces(const std::vector<PositionsD<D>>& sample
     std::size_t win = 0;
     for (std::size_t k = 1; k < fits.size(); ++k)
       if (fits[k].score < fits[win].score) win = k;
-    const double degrees = detail::rotationDegrees<D>(fits[0].T.R);
+    const double degrees = rotationDegrees<D>(fits[0].T.R);
     if (degrees < kAlignedDegrees && fits[0].score <= kAlignedRmsRatio * fits[win].score) win = 0;
     const Fit& f = fits[win];
     TransformD<D> M = TransformD<D>::Identity();

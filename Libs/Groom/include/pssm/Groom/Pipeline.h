@@ -70,8 +70,6 @@ private:
 /// Dimension a cohort is groomed in, from the dimensions of its images: the more common one, 3 on
 /// a tie (the images of the other dimension are then reported as the odd ones).
 unsigned cohortDimension(const std::vector<unsigned>& dimensions);
-/// Subject name of an input path: the file name without its image extension.
-std::string subjectName(const std::string& path);
 /// `output` without its image extension, plus `suffix` (".transform.txt", ".vtk", ...).
 std::string companionPath(const std::string& output, const std::string& suffix);
 /// Cohort report as CSV (one row per subject).

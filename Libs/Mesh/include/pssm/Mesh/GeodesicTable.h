@@ -21,6 +21,9 @@ public:
   static GeodesicTable build(const MeshFIM& fim, double maxDistance, const FimOptions& options = {});
 
   int numVertices() const { return static_cast<int>(rowStart_.size()) - 1; }
+  /// Rows whose FIM run stopped at FimOptions::maxSweeps before converging (0 for a good table).
+  int unconvergedRows() const { return unconvergedRows_; }
+  bool converged() const { return unconvergedRows_ == 0; }
   double maxDistance() const { return maxDistance_; }
 
   /// D(i, j): 0 when i == j, +infinity when the pair is farther than d_max (not stored).
@@ -62,6 +65,7 @@ private:
 
   double maxDistance_ = 0;
   size_t numPairs_ = 0;
+  int unconvergedRows_ = 0;
   std::vector<uint64_t> rowStart_{0};
   std::vector<uint16_t> words_;
 };

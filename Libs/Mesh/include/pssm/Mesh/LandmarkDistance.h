@@ -12,11 +12,13 @@
 namespace pssm {
 
 /// One field per landmark (parallel over landmarks; deterministic). `placed`, when given,
-/// receives each landmark's surface point. Throws InvalidArgument when `mesh` does not match `fim`.
+/// receives each landmark's surface point; `stats` each field's solver status (converged or
+/// stopped at maxSweeps). Throws InvalidArgument when `mesh` does not match `fim`.
 std::vector<std::vector<double>> landmarkDistances(const MeshFIM& fim, const TriangleMesh& mesh,
                                                    const std::vector<Eigen::Vector3d>& landmarks,
                                                    const FimOptions& options = {},
-                                                   std::vector<SurfacePoint>* placed = nullptr);
+                                                   std::vector<SurfacePoint>* placed = nullptr,
+                                                   std::vector<FimStatistics>* stats = nullptr);
 
 /// Distance to a polyline of 3D points: each segment is sampled at spacing <= spacingFraction x
 /// the mean edge length, each sample moved to its closest surface point, and all samples seed

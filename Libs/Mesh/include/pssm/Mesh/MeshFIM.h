@@ -99,9 +99,11 @@ public:
   /// Distance of every vertex (+infinity where not reached). Throws InvalidArgument on bad sources.
   std::vector<double> solve(const GeodesicSources& sources, const FimOptions& options = {},
                             FimStatistics* stats = nullptr) const;
-  /// One field per source set, in parallel over the sets (deterministic).
+  /// One field per source set, in parallel over the sets (deterministic). `stats` (optional)
+  /// receives one entry per set: whether its iteration converged, sweeps, solves.
   std::vector<std::vector<double>> solveBatch(const std::vector<GeodesicSources>& sources,
-                                              const FimOptions& options = {}) const;
+                                              const FimOptions& options = {},
+                                              std::vector<FimStatistics>* stats = nullptr) const;
   /// Sparse form: calls visit(vertex, distance) for every reached vertex with distance <=
   /// options.stopDistance, in the order the vertices were first reached; `ws` is reset afterwards.
   template <class Visit>

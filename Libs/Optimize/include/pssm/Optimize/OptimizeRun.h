@@ -47,7 +47,5 @@ struct RunSummary {
 RunSummary runOptimization(const OptimizeSettings& settings, const Parameters& params,
                            const RunOptions& options = {});
 
-/// "<stem>" of an input file: its name without the directory and without .nrrd/.nii.gz/... .
-std::string inputStem(const std::string& path);
 
 }  // namespace pssm

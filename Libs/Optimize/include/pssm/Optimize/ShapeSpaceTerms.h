@@ -42,7 +42,6 @@ struct ShapeSpaceEvaluation {
   double energy = 0;
   Matrix gradient;        ///< dE/dY, same size as Y
   Vector curvature;       ///< h_n >= 0 per shape (column)
-  double minEigenvalue = 0;  ///< smallest regularized eigenvalue (ensemble entropy; 0 otherwise)
 };
 
 /// A correspondence (shape-space) term.

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "pssm/Common/Exceptions.h"
 #include "pssm/Optimize/ConsensusSplit.h"
 #include "pssm/Particles/ImplicitSurfaceDomain.h"
 
@@ -14,6 +15,25 @@ namespace {
 double roundedSquare(const PointD<2>& p) {
   const PointD<2> q = p.cwiseAbs() - PointD<2>(5, 5);
   return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0) - 3.0;
+}
+
+// Spheres of the given radii at different centres, one domain per shape.
+ParticleSystem<3> sphereSystem(const std::vector<double>& radii) {
+  ParticleSystem<3> ps(int(radii.size()), 1);
+  for (int dom = 0; dom < ps.numDomains(); ++dom) {
+    const double r = radii[std::size_t(dom)];
+    const PointD<3> c(3.0 * dom, -1.0 * dom, 0.5);
+    const int n = int(2 * r + 10);
+    const auto g = ScalarGrid<3>::sample({n, n, n}, PointD<3>::Ones(), c - PointD<3>::Constant(0.5 * (n - 1)),
+                                         [&](const PointD<3>& x) { return (x - c).norm() - r; });
+    ps.setDomain(dom, std::make_shared<ImplicitSurfaceDomain<3>>(g));
+  }
+  return ps;
+}
+
+void splitTo(ParticleSystem<3>& ps, int target, std::uint64_t seed = 1) {
+  while (ps.numParticles(0) < target)
+    consensusSplit<3>(ps, 0, std::min(ps.numParticles(0), target - ps.numParticles(0)), seed);
 }
 
 double orientation(const PointD<2>& centre, const PointD<2>& parent, const PointD<2>& child) {
@@ -48,4 +68,66 @@ TEST(ConsensusSplit, ChildOnTheSameSideOnEveryShapeAtACorner) {
     EXPECT_NEAR((ps.localPosition(0, 1) - ps.localPosition(0, 0)).norm(), 0.5, 0.05);
   }
   EXPECT_EQ(agreeing, 40);
+}
+
+TEST(ConsensusSplit, ReachesAnyCountAndStaysOnTheSurface) {
+  ParticleSystem<3> ps = sphereSystem({8, 10, 12});
+  ps.initializeSingleParticle();
+  splitTo(ps, 100);
+  EXPECT_EQ(ps.numParticles(0), 100);
+  for (int dom = 0; dom < 3; ++dom) {
+    const auto& d = dynamic_cast<const ImplicitSurfaceDomain<3>&>(ps.domain(dom));
+    ASSERT_EQ(ps.localPositions(dom).rows(), 100);
+    for (int i = 0; i < 100; ++i) EXPECT_LT(std::abs(d.value(ps.localPosition(dom, i))), 1e-4);
+  }
+  ParticleSystem<3> odd = sphereSystem({9});
+  odd.initializeSingleParticle();
+  for (int target : {1, 2, 3, 7, 37}) {
+    splitTo(odd, target);
+    EXPECT_EQ(odd.numParticles(0), target);
+  }
+}
+
+TEST(ConsensusSplit, ChildHasTheSameOffsetOnIdenticalShapes) {
+  // identical spheres at different centres: every child sits at the same offset from its parent
+  ParticleSystem<3> ps = sphereSystem({10, 10, 10});
+  ps.initializeSingleParticle();
+  splitTo(ps, 16);
+  for (int i = 0; i < 16; ++i) {
+    const PointD<3> ref = ps.localPosition(0, i) - ps.domain(0).firstParticle();
+    for (int dom = 1; dom < 3; ++dom) {
+      const PointD<3> rel = ps.localPosition(dom, i) - ps.domain(dom).firstParticle();
+      EXPECT_LT((rel - ref).norm(), 1e-3) << "particle " << i << " domain " << dom;
+    }
+  }
+}
+
+TEST(ConsensusSplit, KeepsParentIndicesAndIsDeterministic) {
+  ParticleSystem<3> a = sphereSystem({8, 11});
+  ParticleSystem<3> b = sphereSystem({8, 11});
+  a.initializeSingleParticle();
+  b.initializeSingleParticle();
+  splitTo(a, 8);
+  splitTo(b, 8);
+  const PositionsD<3> before = a.localPositions(0);
+  consensusSplit<3>(a, 0, 5, 1);
+  consensusSplit<3>(b, 0, 5, 1);
+  EXPECT_EQ(a.localPositions(0).topRows(8), before);  // parents unchanged, children appended
+  for (int dom = 0; dom < 2; ++dom) EXPECT_EQ(a.localPositions(dom), b.localPositions(dom));
+  EXPECT_THROW(consensusSplit<3>(a, 0, 14, 1), InvalidArgument);
+}
+
+TEST(ConsensusSplit, RespectsConstraints) {
+  ParticleSystem<3> ps = sphereSystem({10, 12});
+  for (int dom = 0; dom < 2; ++dom) {
+    auto d = std::const_pointer_cast<SurfaceDomain<3>>(ps.domainPointer(dom));
+    ConstraintSet<3> cs;
+    const PointD<3> c(3.0 * dom, -1.0 * dom, 0.5);
+    cs.planes.push_back(PlaneConstraint<3>::fromPointNormal(c, PointD<3>(0, 0, 1)));
+    d->setConstraints(cs);
+  }
+  ps.initializeSingleParticle();
+  splitTo(ps, 64);
+  for (int dom = 0; dom < 2; ++dom)
+    for (int i = 0; i < 64; ++i) EXPECT_TRUE(ps.domain(dom).isValid(ps.localPosition(dom, i)));
 }

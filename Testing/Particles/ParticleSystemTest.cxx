@@ -23,78 +23,36 @@ ParticleSystem<3> sphereSystem(const std::vector<double>& radii, int domainsPerS
   return ps;
 }
 
-void splitTo(ParticleSystem<3>& ps, int d, int target, SplitOptions opt = {}) {
-  while (ps.numParticles(d) < target)
-    ps.split(d, std::min(ps.numParticles(d), target - ps.numParticles(d)), opt);
+/// `target` particles on every domain of type d: each domain's even subsample of its surface
+/// samples (the splits themselves are Optimize's); other types keep theirs.
+template <unsigned D>
+void splitTo(ParticleSystem<D>& ps, int d, int target) {
+  std::vector<PositionsD<D>> all;
+  for (int dom = 0; dom < ps.numDomains(); ++dom) {
+    if (ps.typeOf(dom) != d) {
+      all.push_back(ps.localPositions(dom));
+      continue;
+    }
+    const auto samples = ps.domain(dom).surfaceSamples(std::size_t(target));
+    if (int(samples.size()) != target) throw InvalidArgument("too few surface samples");
+    PositionsD<D> P(target, int(D));
+    for (int i = 0; i < target; ++i) P.row(i) = samples[std::size_t(i)].transpose();
+    all.push_back(P);
+  }
+  ps.setAllLocalPositions(all);
 }
 
 }  // namespace
 
-TEST(ParticleSystem, SplittingReachesAnyCountAndStaysOnTheSurface) {
-  ParticleSystem<3> ps = sphereSystem({8, 10, 12});
-  ps.initializeSingleParticle();
-  splitTo(ps, 0, 100);
-  EXPECT_EQ(ps.numParticles(0), 100);
-  for (int dom = 0; dom < 3; ++dom) {
-    const auto& d = dynamic_cast<const ImplicitSurfaceDomain<3>&>(ps.domain(dom));
-    ASSERT_EQ(ps.localPositions(dom).rows(), 100);
-    for (int i = 0; i < 100; ++i) EXPECT_LT(std::abs(d.value(ps.localPosition(dom, i))), 1e-4);
-  }
-  ParticleSystem<3> odd = sphereSystem({9});
-  odd.initializeSingleParticle();
-  for (int target : {1, 2, 3, 7, 37}) {
-    splitTo(odd, 0, target);
-    EXPECT_EQ(odd.numParticles(0), target);
-  }
-}
-
-TEST(ParticleSystem, SplitDirectionIsTheSameForParticleIOnEveryShape) {
-  // Identical spheres at different centres: every child sits at the same offset from its
-  // parent on every shape (same direction, same tangent plane).
-  ParticleSystem<3> ps = sphereSystem({10, 10, 10});
-  ps.initializeSingleParticle();
-  splitTo(ps, 0, 16);
-  for (int i = 0; i < 16; ++i) {
-    const PointD<3> ref = ps.localPosition(0, i) - ps.domain(0).firstParticle();
-    for (int dom = 1; dom < 3; ++dom) {
-      const PointD<3> rel = ps.localPosition(dom, i) - ps.domain(dom).firstParticle();
-      EXPECT_LT((rel - ref).norm(), 1e-3) << "particle " << i << " domain " << dom;
-    }
-  }
-  // The direction depends only on (seed, type, index).
+// Split rounds themselves (consensus and coverage splits) are tested in
+// Testing/Optimize/ConsensusSplitTest.cxx; the particle system only supplies the directions.
+TEST(ParticleSystem, SplitDirectionDependsOnlyOnSeedTypeAndIndex) {
   EXPECT_EQ(ParticleSystem<3>::splitDirection(1, 0, 5), ParticleSystem<3>::splitDirection(1, 0, 5));
   EXPECT_NE(ParticleSystem<3>::splitDirection(1, 0, 5), ParticleSystem<3>::splitDirection(2, 0, 5));
+  EXPECT_NE(ParticleSystem<3>::splitDirection(1, 0, 5), ParticleSystem<3>::splitDirection(1, 1, 5));
+  EXPECT_NE(ParticleSystem<3>::splitDirection(1, 0, 5), ParticleSystem<3>::splitDirection(1, 0, 6));
   EXPECT_NEAR(ParticleSystem<3>::splitDirection(7, 1, 9).norm(), 1.0, 1e-15);
-}
-
-TEST(ParticleSystem, SplittingKeepsParentIndicesAndIsDeterministic) {
-  ParticleSystem<3> a = sphereSystem({8, 11});
-  ParticleSystem<3> b = sphereSystem({8, 11});
-  a.initializeSingleParticle();
-  b.initializeSingleParticle();
-  splitTo(a, 0, 8);
-  splitTo(b, 0, 8);
-  const PositionsD<3> before = a.localPositions(0);
-  a.split(0, 5);
-  b.split(0, 5);
-  EXPECT_EQ(a.localPositions(0).topRows(8), before);  // parents unchanged, children appended
-  for (int dom = 0; dom < 2; ++dom) EXPECT_EQ(a.localPositions(dom), b.localPositions(dom));
-  EXPECT_THROW(a.split(0, 14), InvalidArgument);
-}
-
-TEST(ParticleSystem, SplitRespectsConstraints) {
-  ParticleSystem<3> ps = sphereSystem({10, 12});
-  for (int dom = 0; dom < 2; ++dom) {
-    auto d = std::const_pointer_cast<SurfaceDomain<3>>(ps.domainPointer(dom));
-    ConstraintSet<3> cs;
-    const PointD<3> c(3.0 * dom, -1.0 * dom, 0.5);
-    cs.planes.push_back(PlaneConstraint<3>::fromPointNormal(c, PointD<3>(0, 0, 1)));
-    d->setConstraints(cs);
-  }
-  ps.initializeSingleParticle();
-  splitTo(ps, 0, 64);
-  for (int dom = 0; dom < 2; ++dom)
-    for (int i = 0; i < 64; ++i) EXPECT_TRUE(ps.domain(dom).isValid(ps.localPosition(dom, i)));
+  EXPECT_NEAR(ParticleSystem<2>::splitDirection(7, 1, 9).norm(), 1.0, 1e-15);
 }
 
 TEST(ParticleSystem, WorldIsProcrustesTimesPrefixTimesLocal) {
@@ -204,7 +162,7 @@ TEST(ParticleSystem, TwoDimensionalSystem) {
   ps.setDomain(0, sphereDomain<2>(PointD<2>(0, 0), 10, 30, 1.0));
   ps.setDomain(1, sphereDomain<2>(PointD<2>(2, 1), 14, 38, 1.0));
   ps.initializeSingleParticle();
-  while (ps.numParticles(0) < 24) ps.split(0, std::min(ps.numParticles(0), 24 - ps.numParticles(0)));
+  splitTo(ps, 0, 24);
   const auto& d1 = dynamic_cast<const ImplicitSurfaceDomain<2>&>(ps.domain(1));
   for (int i = 0; i < 24; ++i) EXPECT_LT(std::abs(d1.value(ps.localPosition(1, i))), 1e-4);
   ASSERT_TRUE(ps.alignProcrustes({}));

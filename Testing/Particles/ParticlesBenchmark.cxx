@@ -72,17 +72,6 @@ void BM_Neighbors(benchmark::State& state) {
 }
 BENCHMARK(BM_Neighbors)->ArgsProduct({{128, 256, 512, 1024, 4096}, {0, 1}});
 
-void BM_SplitTo1024(benchmark::State& state) {
-  for (auto _ : state) {
-    ParticleSystem<3> ps(1, 1);
-    ps.setDomain(0, std::shared_ptr<const SurfaceDomain<3>>(&sphere40(), [](auto*) {}));
-    ps.initializeSingleParticle();
-    while (ps.numParticles(0) < 1024) ps.split(0, ps.numParticles(0));
-    benchmark::DoNotOptimize(ps.localPositions(0).data());
-  }
-}
-BENCHMARK(BM_SplitTo1024)->Unit(benchmark::kMillisecond);
-
 }  // namespace
 
 BENCHMARK_MAIN();

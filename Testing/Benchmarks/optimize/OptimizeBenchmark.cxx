@@ -17,6 +17,7 @@
 #include "pssm/Optimize/OptimizeParameters.h"
 #include "pssm/Optimize/OptimizeRun.h"
 #include "pssm/Optimize/Optimizer.h"
+#include "pssm/Optimize/Schedule.h"
 #include "pssm/Particles/ImplicitSurfaceDomain.h"
 
 using namespace pssm;
@@ -48,18 +49,17 @@ void scalingPoint(int shapes, int particles, int iterations) {
   for (int k = 0; k < 8; ++k) domains.push_back(ellipsoidDomain(PointD<3>(8 + 0.5 * k, 9 - 0.3 * k, 7 + 0.2 * k)));
   ParticleSystem<3> ps(shapes, 1);
   for (int s = 0; s < shapes; ++s) ps.setDomain(s, domains[std::size_t(s % 8)]);
-  ps.initializeSingleParticle();
-  Optimizer<3> opt(ps);
-  PhaseSettings init;
-  init.name = "init";
-  init.iterations = 3;
-  init.weight = 0.05;
-  init.correspondence = std::make_shared<MeanEnergyTerm>();
-  while (ps.numParticles(0) < particles) {
-    ps.split(0, std::min(ps.numParticles(0), particles - ps.numParticles(0)));
-    opt.startPhase(init);
-    opt.run(init);
-  }
+  // the public schedule's split rounds (3 iterations each), then the timed phase by hand
+  ScheduleOptions so;
+  so.numberOfParticles = {particles};
+  so.iterationsPerSplit = 3;
+  so.initCriterion = 0;
+  so.splitPlacement = 0;
+  so.procrustesInterval = 0;
+  Schedule<3> schedule(ps, so, /*initializeOnly=*/true,
+                       {std::make_shared<PositionFeature<3>>(1.0)});
+  schedule.run();
+  Optimizer<3>& opt = schedule.optimizer();
   PhaseSettings phase;
   phase.name = "optimize";
   phase.iterations = iterations;
@@ -69,6 +69,7 @@ void scalingPoint(int shapes, int particles, int iterations) {
   phase.endRegularization = 0.1;
   phase.procrustesInterval = 10;
   phase.procrustes.minimumPoints = 10;
+  phase.criterion = 0;  // never stop early: every point runs `iterations`
   opt.startPhase(phase);
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();

@@ -22,12 +22,7 @@
 
 namespace pssm {
 
-struct SplitOptions {
-  /// Offset of a new particle from its parent, in units of the domain's spacing() (v6: 1 voxel).
-  double offsetFactor = 1.0;
-  std::uint64_t seed = 1;  ///< split directions depend only on (seed, domain type, new index)
-};
-
+/// What a split round did (pssm/Optimize/ConsensusSplit.h: consensus and coverage splits).
 struct SplitReport {
   int added = 0;      ///< particles added per domain of the type
   int fallbacks = 0;  ///< new particles (over all shapes) that needed a fallback placement
@@ -76,7 +71,7 @@ public:
   /// within the projection tolerance is kept bit-for-bit) unless the domain is fixed, and must
   /// then be valid. Throws InvalidArgument naming the domain and particle for a count mismatch,
   /// a non-finite point, a failed projection or an invalid point. Particles that existed keep their
-  /// fixed flag (rows beyond the old count start free), as split() does.
+  /// fixed flag (rows beyond the old count start free), as the splits do.
   void setAllLocalPositions(const std::vector<Positions>& perDomain, bool project = true);
 
   const Positions& localPositions(int dom) const { return local_[std::size_t(dom)]; }
@@ -122,14 +117,6 @@ public:
   const HashGrid<D>& grid(int dom) const { return grids_[std::size_t(dom)]; }
 
   // ---- splitting ---------------------------------------------------------------------------
-  /// Split the first `count` particles (0 < count <= numParticles(d)) of every domain of type d:
-  /// parent j gets child n + j (n = count before). The child is placed at
-  /// parent + offset * t, with t the tangential part of splitDirection(seed, d, n + j) -- the
-  /// same direction for child n+j on every shape -- then projected. If that position is invalid
-  /// (constraints, bounds) halved offsets (down to 1/32) and then the opposite direction are
-  /// tried (counted in fallbacks). Fixed domains receive the unprojected offset position. Splitting a subset makes
-  /// every final count reachable (e.g. 100 = 64 + 36).
-  SplitReport split(int d, int count, const SplitOptions& options = {});
   /// Unit direction for new particle `newIndex` of domain type d: a fresh std::mt19937_64 seeded
   /// from (seed, d, newIndex), D Box-Muller normals, normalized. Deterministic everywhere.
   static Point splitDirection(std::uint64_t seed, int d, int newIndex);

@@ -169,3 +169,27 @@ TEST(ExtensionPoints, ProcrustesStatusIsReported) {
   EXPECT_TRUE(recs[0].procrustesRan);
   EXPECT_TRUE(recs[0].procrustesConverged);
 }
+
+// A phase built by hand is checked before it runs: alpha <= 0 no longer waits for the first
+// evaluation of the entropy.
+TEST(ExtensionPoints, HandBuiltPhasesAreCheckedUpFront) {
+  PhaseSettings p;
+  p.name = "mine";
+  p.correspondence = std::make_shared<EnsembleEntropyTerm>();
+  EXPECT_NO_THROW(validatePhaseSettings(p));
+  p.endRegularization = 0;
+  try {
+    validatePhaseSettings(p);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "phase 'mine': endRegularization must be finite and > 0");
+  }
+  p.endRegularization = 1;
+  p.weight = -1;
+  EXPECT_THROW(validatePhaseSettings(p), InvalidArgument);
+  ParticleSystem<3> ps(1, 1);
+  ps.setDomain(0, std::make_shared<test::GeodesicSphereDomain>(5.0));
+  ps.initializeSingleParticle();
+  Optimizer<3> opt(ps);
+  EXPECT_THROW(opt.startPhase(p), InvalidArgument);
+}

@@ -216,6 +216,20 @@ TEST(OptimizeCli, BadParameterFileExitsWith2NamingFileAndLine) {
   EXPECT_NE(err.find("input file '" + dir + "/missing.nrrd' does not exist"), std::string::npos) << err;
 }
 
+// A particle index that does not exist (known only once the inputs are read) is a bad input:
+// exit 2 with the tag in the message, not exit 1 from std::out_of_range.
+TEST(OptimizeCli, OutOfRangeFixedLandmarkExitsWith2) {
+  const std::string dir = freshDirectory("cli-index");
+  const auto inputs = makeEllipsoids(dir, 2);
+  std::ofstream(dir + "/p.xml") << xmlFor(inputs, kSmall + "<fixed_landmarks>1 40</fixed_landmarks>\n");
+  const std::string cmd = std::string(PSSM_TOOL_DIR) + "/pssm-optimize --quiet " + dir + "/p.xml 2> " + dir + "/err.txt";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string err = readFileBytes(dir + "/err.txt");
+  EXPECT_NE(err.find("<fixed_landmarks>: domain 1 has no particle 40"), std::string::npos) << err;
+}
+
 TEST(OptimizeCli, InitializeRunsTheSplitsOnly) {
   const std::string dir = freshDirectory("cli-init");
   const auto inputs = makeEllipsoids(dir, 2);

@@ -148,6 +148,12 @@ void addInternalTags(ParameterTable& t) {
   t.add("procrustes_minimum_points", T::Int, "10",
         "Procrustes alignment waits until every shape has at least this many particles.")
       .range(1, 1e9);
+  t.add("procrustes_tolerance", T::Double, "1e-10",
+        "Generalized Procrustes stops when the relative decrease of its sum of squares is at most this.")
+      .range(0, 1);
+  t.add("procrustes_iterations", T::Int, "100",
+        "Most generalized Procrustes iterations per alignment (a capped alignment is reported as not converged).")
+      .range(1, 1e6);
   t.add("drift_free_initialization", T::Bool, "1",
         "Under the initialization's mean energy, remove the ensemble's collective sliding from the correspondence "
         "gradient (docs/algorithms/optimizer.md, 'Collective drift').");
@@ -383,6 +389,8 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   o.procrustesScaling = p.getBool("procrustes_scaling");
   o.procrustesRotationTranslation = p.getBool("procrustes_rotation_translation");
   o.procrustesMinimumPoints = p.getInt("procrustes_minimum_points");
+  o.procrustesTolerance = p.getDouble("procrustes_tolerance");
+  o.procrustesIterations = p.getInt("procrustes_iterations");
   o.initialAlignment = p.getBool("initial_alignment");
   o.splitPlacement = p.getInt("split_placement");
   o.splitOffset = p.getDouble("split_offset");
@@ -580,6 +588,8 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
   }
   x.integer("early_stop_patience", o.earlyStopPatience);
   x.integer("procrustes_minimum_points", o.procrustesMinimumPoints);
+  x.num("procrustes_tolerance", o.procrustesTolerance);
+  x.integer("procrustes_iterations", o.procrustesIterations);
   x.flag("drift_free_initialization", o.driftFreeInitialization);
   x.integer("coverage_samples", o.coverageSamples);
   x.num("split_offset", o.splitOffset);

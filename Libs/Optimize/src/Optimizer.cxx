@@ -45,8 +45,28 @@ double Optimizer<D>::alphaAt(const PhaseSettings& phase, int t) {
                           phase.endRegularization);
 }
 
+void validatePhaseSettings(const PhaseSettings& p) {
+  const std::string where = "phase '" + p.name + "': ";
+  auto fail = [&](const std::string& what) { throw InvalidArgument(where + what); };
+  if (p.iterations < 0) fail("iterations must be >= 0, got " + std::to_string(p.iterations));
+  if (!(p.weight >= 0) || !std::isfinite(p.weight)) fail("weight must be finite and >= 0");
+  if (p.correspondence && p.correspondence->usesRegularization()) {
+    if (!(p.startRegularization > 0) || !std::isfinite(p.startRegularization))
+      fail("startRegularization must be finite and > 0");
+    if (!(p.endRegularization > 0) || !std::isfinite(p.endRegularization))
+      fail("endRegularization must be finite and > 0");
+  }
+  if (p.regularizationInterval < 1) fail("regularizationInterval must be >= 1");
+  if (!(p.criterion >= 0)) fail("criterion must be >= 0");
+  if (p.patience < 0) fail("patience must be >= 0");
+  if (p.procrustesInterval < 0) fail("procrustesInterval must be >= 0");
+  if (!(p.curvatureStrength >= 0) || !std::isfinite(p.curvatureStrength))
+    fail("curvatureStrength must be finite and >= 0");
+}
+
 template <unsigned D>
 void Optimizer<D>::startPhase(const PhaseSettings& phase) {
+  validatePhaseSettings(phase);
   ensureStateSizes();
   const int nd = system_.numDomains();
   for (int dom = 0; dom < nd; ++dom) {

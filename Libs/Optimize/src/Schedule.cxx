@@ -55,6 +55,8 @@ void validateScheduleOptions(const ScheduleOptions& o, int domainsPerShape) {
   checkTag("early_stop_patience", o.earlyStopPatience);
   checkTag("procrustes_interval", o.procrustesInterval);
   checkTag("procrustes_minimum_points", o.procrustesMinimumPoints);
+  checkTag("procrustes_tolerance", o.procrustesTolerance);
+  checkTag("procrustes_iterations", o.procrustesIterations);
   checkTag("split_placement", o.splitPlacement);
   checkTag("split_offset", o.splitOffset);
   checkTag("relative_weighting", o.relativeWeighting);
@@ -107,6 +109,8 @@ PhaseSettings phaseBase(const ScheduleOptions& o, const std::string& name, int i
   p.procrustes.rotation = o.procrustesRotationTranslation;
   p.procrustes.translation = o.procrustesRotationTranslation;
   p.procrustes.minimumPoints = o.procrustesMinimumPoints;
+  p.procrustes.tolerance = o.procrustesTolerance;
+  p.procrustes.maxIterations = o.procrustesIterations;
   p.curvatureStrength = o.adaptivityMode == 1 ? 0.0 : rho;
   // drift removal under the mean energy only (initialization): under the ensemble entropy it also
   // blocks the collective sliding a moving feature needs (box-bump 2D: first mode 61% with, 93% without)

@@ -51,6 +51,10 @@ struct PhaseSettings {
   }
 };
 
+/// Throws InvalidArgument naming the phase and the field (negative iterations or weight, a
+/// regularization <= 0 for a term that uses one, ...). Optimizer::startPhase calls it.
+void validatePhaseSettings(const PhaseSettings& phase);
+
 /// Everything the optimizer carries between iterations (checkpointed for --resume).
 struct OptimizerState {
   int iteration = 0;                          ///< next iteration of the current phase
@@ -101,8 +105,9 @@ public:
   Optimizer(ParticleSystem<D>& system, OptimizerOptions options = {},
             typename FeatureShapeMatrix<D>::FeatureList features = {});
 
-  /// Reset the per-phase state (time steps 1, sigma kept) for the current particle counts and
-  /// the curvature range of the current positions. Call before a phase (not when resuming).
+  /// Check the phase (validatePhaseSettings), then reset the per-phase state (time steps 1,
+  /// sigma kept) for the current particle counts and the curvature range of the current
+  /// positions. Call before a phase (not when resuming).
   void startPhase(const PhaseSettings& phase);
   /// Run iterations state().iteration .. phase.iterations-1 (or until the criterion fires or the
   /// observer returns false). Returns the number of iterations run.

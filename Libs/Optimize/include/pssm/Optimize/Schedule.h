@@ -40,6 +40,8 @@ struct ScheduleOptions {
   bool procrustesScaling = true;
   bool procrustesRotationTranslation = true;
   int procrustesMinimumPoints = 10;    ///< Procrustes waits until a shape has this many particles
+  double procrustesTolerance = 1e-10;  ///< relative decrease of the GPA sum of squares that stops it
+  int procrustesIterations = 100;      ///< most GPA iterations per alignment
   bool initialAlignment = false;       ///< ICP pre-alignment (only when the system has no particles)
   int splitPlacement = 1;              ///< 0: consensus split next to the parent, 1: coverage split
   double splitOffset = 1.0;            ///< consensus split: child offset in voxels of the smallest spacing

@@ -38,3 +38,9 @@ pssm_add_gtest(NAME OptimizeAnchorTests
   SOURCES AnchorEllipsoidsTest.cxx
   LIBS pssmOptimizeTestSupport ParticleSSM::Statistics
   LABEL slow)
+
+# pssm-optimize with the time models (issue 11): known slope on growing spheres, files, resume.
+pssm_add_gtest(NAME OptimizeTimeModelRunTests
+  SOURCES TimeModelRunTest.cxx
+  LIBS pssmOptimizeTestSupport nlohmann_json::nlohmann_json
+  LABEL integration)

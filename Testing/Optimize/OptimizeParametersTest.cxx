@@ -186,6 +186,7 @@ TEST(OptimizeDefaults, EveryTagRoundTripsThroughTheSettings) {
   s.schedule.relativeWeighting = 1.0 / 3.0;
   s.schedule.driftFreeInitialization = false;
   s.schedule.coverageSamples = 1234;
+  s.schedule.meanModelIterations = 7;
   s.schedule.randomSeed = 99;
   s.schedule.optimizer.armijo = 0.3;
   s.schedule.optimizer.sufficientDecrease = false;

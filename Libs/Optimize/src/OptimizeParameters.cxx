@@ -141,7 +141,15 @@ void addScheduleTags(ParameterTable& t) {
 void addInternalTags(ParameterTable& t) {
   t.add("shape_model", T::String, "mean",
         "Model whose residuals the optimization phase's ensemble entropy measures; a registered name "
-        "(pssm/Optimize/ShapeModelRegistry.h): 'mean'.");
+        "(pssm/Optimize/ShapeModelRegistry.h): 'mean', 'regression', 'mixed_effects'. Not 'mean': the "
+        "optimization ends in the phase 'optimize_<model>' and output_dir gets the model's files "
+        "(docs/algorithms/time-models.md).");
+  t.add("mean_model_iterations", T::Int, "0",
+        "With a shape_model other than 'mean': the first this many optimization iterations minimise the entropy of "
+        "the total error (mean model, phase 'optimize'), the rest that of the model's residual (phase "
+        "'optimize_<model>'), on one regularization schedule. 0: the reference's schedule (the split rounds are "
+        "the mean-model stage).")
+      .range(0, 1e9);
   t.add("early_stop_patience", T::Int, "10",
         "A phase stops early once init_criterion/opt_criterion held for more than this many consecutive iterations.")
       .range(0, 1e9);
@@ -403,6 +411,7 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   o.randomSeed = static_cast<unsigned long long>(p.getInt("random_seed"));
   o.coverageSamples = p.getInt("coverage_samples");
   o.shapeModel = p.getString("shape_model");
+  o.meanModelIterations = p.getInt("mean_model_iterations");
   if (p.has("explanatory_variable")) {
     o.shapeModelInput.explanatory = p.getDoubleList("explanatory_variable");
     const int tps = p.getInt("timepts_per_subject");
@@ -586,6 +595,7 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
     if (!sub.empty() && sub == subjectsFromTimepointsPerSubject(int(sub.size()), tps)) x.integer("timepts_per_subject", tps);
     else x.integer("timepts_per_subject", 1);
   }
+  x.integer("mean_model_iterations", o.meanModelIterations);
   x.integer("early_stop_patience", o.earlyStopPatience);
   x.integer("procrustes_minimum_points", o.procrustesMinimumPoints);
   x.num("procrustes_tolerance", o.procrustesTolerance);

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "RunOutputs.h"
+#include "TimeModelOutputs.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Logger.h"
 #include "pssm/Common/Progress.h"
@@ -268,6 +269,19 @@ RunSummary Run<D>::execute() {
   detail::writeParticleFiles<D>(*system_, s_.inputs, s_.outputDir, s_.outputPointsPrefix, &sum.localFiles, &sum.worldFiles);
   detail::writeTransforms<D>(*system_, (fs::path(s_.outputDir) / s_.outputTransformFile).string());
   detail::writeEnergyLog((fs::path(s_.outputDir) / "energy.csv").string(), logRows_);
+  if (!opt_.initializeOnly && schedule.options().shapeModel != "mean" && schedule.hasShapeModelPhase()) {
+    // the time model refitted on the final particles (the optimization's last fit precedes its
+    // last sweep), in the term's units, written in world units
+    detail::TimeModelOutputInfo info;
+    info.outputDir = s_.outputDir;
+    info.pointsPrefix = s_.outputPointsPrefix;
+    for (int sh = 0; sh < system_->numShapes(); ++sh)
+      info.shapeNames.push_back(subjectStem(s_.inputs[std::size_t(system_->domainIndex(sh, 0))]));
+    info.particlesPerDomain = sum.particles;
+    info.dimension = int(D);
+    info.unit = schedule.shapeSpaceUnit();
+    detail::writeTimeModelOutputs(schedule.fitShapeModel(), info);
+  }
   detail::writeSummary((fs::path(s_.outputDir) / (opt_.initializeOnly ? "initialize_summary.json" : "optimize_summary.json"))
                            .string(),
                        params_, sum, threadCount());

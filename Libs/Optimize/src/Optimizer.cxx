@@ -41,8 +41,9 @@ double Optimizer<D>::maxRadius(int dom) const {
 template <unsigned D>
 double Optimizer<D>::alphaAt(const PhaseSettings& phase, int t) {
   if (!phase.correspondence || !phase.correspondence->usesRegularization()) return 0.0;
-  return regularizationAt(t, phase.iterations, phase.regularizationInterval, phase.startRegularization,
-                          phase.endRegularization);
+  const int span = phase.regularizationIterations > 0 ? phase.regularizationIterations : phase.iterations;
+  return regularizationAt(t + phase.regularizationOffset, span, phase.regularizationInterval,
+                          phase.startRegularization, phase.endRegularization);
 }
 
 void validatePhaseSettings(const PhaseSettings& p) {
@@ -57,6 +58,12 @@ void validatePhaseSettings(const PhaseSettings& p) {
       fail("endRegularization must be finite and > 0");
   }
   if (p.regularizationInterval < 1) fail("regularizationInterval must be >= 1");
+  if (p.regularizationOffset < 0) fail("regularizationOffset must be >= 0, got " + std::to_string(p.regularizationOffset));
+  if (p.regularizationIterations < 0)
+    fail("regularizationIterations must be >= 0, got " + std::to_string(p.regularizationIterations));
+  if (p.regularizationIterations > 0 && p.regularizationOffset + p.iterations > p.regularizationIterations)
+    fail("regularizationOffset + iterations (" + std::to_string(p.regularizationOffset + p.iterations) +
+         ") exceed regularizationIterations (" + std::to_string(p.regularizationIterations) + ")");
   if (!(p.criterion >= 0)) fail("criterion must be >= 0");
   if (p.patience < 0) fail("patience must be >= 0");
   if (p.procrustesInterval < 0) fail("procrustesInterval must be >= 0");

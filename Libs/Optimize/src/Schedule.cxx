@@ -66,6 +66,11 @@ void validateScheduleOptions(const ScheduleOptions& o, int domainsPerShape) {
   checkTag("recompute_regularization_interval", o.recomputeRegularizationInterval);
   checkTag("random_seed", double(o.randomSeed));
   checkTag("coverage_samples", o.coverageSamples);
+  checkTag("mean_model_iterations", o.meanModelIterations);
+  if (o.shapeModel != "mean" && o.optimizationIterations > 0 && o.meanModelIterations >= o.optimizationIterations)
+    throw InvalidArgument("<mean_model_iterations> " + std::to_string(o.meanModelIterations) +
+                          " leaves no optimization iteration for <shape_model> " + o.shapeModel +
+                          " (<optimization_iterations> " + std::to_string(o.optimizationIterations) + ")");
   shapeModelType(o.shapeModel);  // throws for an unknown name
   const OptimizerOptions& oo = o.optimizer;
   checkTag("neighborhood_to_sigma", oo.neighborhoodToSigma);
@@ -137,18 +142,40 @@ PhaseSettings adaptivityPhase(const ScheduleOptions& o) {
   return p;
 }
 
-PhaseSettings optimizationPhase(const ScheduleOptions& o) {
+std::vector<PhaseSettings> optimizationPhases(const ScheduleOptions& o) {
+  const int total = o.optimizationIterations - o.optimizationIterationsCompleted;
   const bool entropy = o.startingRegularization != o.endingRegularization;
-  PhaseSettings p = phaseBase(o, "optimize", o.optimizationIterations - o.optimizationIterationsCompleted,
-                              o.relativeWeighting, entropy, o.optCriterion, o.adaptivityStrength);
-  if (entropy) {
-    p.correspondence = std::make_shared<EnsembleEntropyTerm>(shapeModelType(o.shapeModel).make(
-        o.shapeModelInput, 0));
-  } else {
-    p.correspondence = std::make_shared<MeanEnergyTerm>();
+  if (o.shapeModel == "mean") {
+    PhaseSettings p = phaseBase(o, "optimize", total, o.relativeWeighting, entropy, o.optCriterion, o.adaptivityStrength);
+    if (entropy) p.correspondence = std::make_shared<EnsembleEntropyTerm>(shapeModelType(o.shapeModel).make(o.shapeModelInput, 0));
+    else p.correspondence = std::make_shared<MeanEnergyTerm>();
+    return {p};
   }
-  return p;
+  // Dissertation Ch. 3 §2 / Ch. 4 §3.1: first the entropy of the total error (mean model), then
+  // the entropy of the residual of the time model, on one alpha schedule over `total` iterations.
+  const int meanIterations =
+      std::clamp(o.meanModelIterations - o.optimizationIterationsCompleted, 0, std::max(total, 0));
+  std::vector<PhaseSettings> out;
+  if (meanIterations > 0) {
+    PhaseSettings p = phaseBase(o, "optimize", meanIterations, o.relativeWeighting, entropy, o.optCriterion,
+                                o.adaptivityStrength);
+    if (entropy) p.correspondence = std::make_shared<EnsembleEntropyTerm>();
+    else p.correspondence = std::make_shared<MeanEnergyTerm>();
+    p.regularizationIterations = total;
+    out.push_back(p);
+  }
+  // The time model always measures an entropy (the reference picks its correspondence mode before
+  // looking at the regularization, notes §4.9); with start = end its alpha is constant.
+  PhaseSettings p = phaseBase(o, "optimize_" + o.shapeModel, total - meanIterations, o.relativeWeighting, true,
+                              o.optCriterion, o.adaptivityStrength);
+  p.correspondence = std::make_shared<EnsembleEntropyTerm>(shapeModelType(o.shapeModel).make(o.shapeModelInput, 0));
+  p.regularizationOffset = meanIterations;
+  p.regularizationIterations = total;
+  out.push_back(p);
+  return out;
 }
+
+PhaseSettings optimizationPhase(const ScheduleOptions& o) { return optimizationPhases(o).back(); }
 
 std::vector<PlannedPhase> planPhases(const ScheduleOptions& o, const std::vector<int>& start, bool initializeOnly) {
   const int mode = o.processingMode, dps = int(o.numberOfParticles.size());
@@ -187,9 +214,11 @@ std::vector<PlannedPhase> planPhases(const ScheduleOptions& o, const std::vector
     phases.push_back(ph);
   }
   if ((mode >= 2 || mode == -2) && o.optimizationIterations - o.optimizationIterationsCompleted > 0) {
-    PlannedPhase ph;
-    ph.settings = optimizationPhase(o);
-    phases.push_back(ph);
+    for (PhaseSettings& p : optimizationPhases(o)) {
+      PlannedPhase ph;
+      ph.settings = std::move(p);
+      phases.push_back(ph);
+    }
   }
   return phases;
 }
@@ -220,13 +249,16 @@ Schedule<D>::Schedule(ParticleSystem<D>& system, ScheduleOptions options, bool i
   for (int dom = 1; dom < system_.numDomains(); ++dom)
     sameSpacing = sameSpacing && system_.domain(dom).spacing() == system_.domain(0).spacing();
   if (sameSpacing) shapeSpaceUnit_ = system_.domain(0).spacing();
+  positionFeatures_ = features.empty();
   if (features.empty()) features.push_back(std::make_shared<PositionFeature<D>>(1.0 / shapeSpaceUnit_));
+  features_ = features;
   optimizer_ = std::make_unique<Optimizer<D>>(system_, options_.optimizer, features);
   std::vector<int> counts;
   for (int d = 0; d < system_.domainsPerShape(); ++d) counts.push_back(system_.numParticles(d));
   phases_ = planPhases(options_, counts, initializeOnly_);
+  const std::string modelPhase = options_.shapeModel == "mean" ? "optimize" : "optimize_" + options_.shapeModel;
   for (auto& ph : phases_)  // the shape model sees the run's shapes
-    if (ph.settings.name == "optimize" && ph.settings.correspondence &&
+    if (ph.settings.name == modelPhase && ph.settings.correspondence &&
         ph.settings.correspondence->usesRegularization())
       ph.settings.correspondence = std::make_shared<EnsembleEntropyTerm>(
           shapeModelType(options_.shapeModel).make(options_.shapeModelInput, system_.numShapes()));
@@ -253,6 +285,25 @@ long Schedule<D>::plannedIterations() const {
   long n = 0;
   for (const auto& ph : phases_) n += ph.settings.iterations;
   return n;
+}
+
+template <unsigned D>
+bool Schedule<D>::hasShapeModelPhase() const {
+  const std::string modelPhase = options_.shapeModel == "mean" ? "optimize" : "optimize_" + options_.shapeModel;
+  for (const auto& ph : phases_)
+    if (ph.settings.name == modelPhase) return true;
+  return false;
+}
+
+template <unsigned D>
+FittedShapeModel Schedule<D>::fitShapeModel() const {
+  FeatureShapeMatrix<D> Y(features_);
+  Y.build(system_);
+  FittedShapeModel f;
+  f.model = shapeModelType(options_.shapeModel).make(options_.shapeModelInput, system_.numShapes());
+  f.shapes = Y.matrix();
+  f.model->residuals(f.shapes, f.residuals);
+  return f;
 }
 
 template <unsigned D>

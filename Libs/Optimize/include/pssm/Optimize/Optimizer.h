@@ -32,6 +32,10 @@ struct PhaseSettings {
   std::shared_ptr<ShapeSpaceTerm> correspondence;  ///< null: sampling only
   double startRegularization = 1000, endRegularization = 1;  ///< alpha schedule (regularizationAt)
   int regularizationInterval = 1;
+  /// The alpha schedule spans regularizationIterations iterations (0: this phase's) and this
+  /// phase starts at its iteration regularizationOffset: phases that split one optimization (mean
+  /// model, then a time model) continue one schedule.
+  int regularizationOffset = 0, regularizationIterations = 0;
   /// early stop: relative energy change < criterion and mean move < sqrt(criterion) mean sigma,
   /// both for more than `patience` consecutive iterations (criterion 0: never)
   double criterion = 1e-6;

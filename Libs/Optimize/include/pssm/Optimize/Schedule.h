@@ -52,6 +52,11 @@ struct ScheduleOptions {
   unsigned long long randomSeed = 1;
   int coverageSamples = 20000;         ///< surface samples per domain for the coverage split and figure
   std::string shapeModel = "mean";     ///< registry name (pssm/Optimize/ShapeModelRegistry.h)
+  /// Shape model other than "mean": the first this many optimization iterations (counted like
+  /// optimization_iterations, from 0) minimise the entropy of the total error (mean model, phase
+  /// "optimize"); the rest use the shape model (phase "optimize_<model>"). 0: the reference's
+  /// schedule (the split rounds are the mean-model stage; docs/algorithms/time-models.md).
+  int meanModelIterations = 0;
   ShapeModelInput shapeModelInput;     ///< per-shape data of the shape model (covariates, subjects)
   OptimizerOptions optimizer;
 };
@@ -72,6 +77,11 @@ struct PlannedPhase {
 /// ensemble entropy of the shape model whenever the regularization decays).
 PhaseSettings initializationPhase(const ScheduleOptions& options, const std::string& name);
 PhaseSettings adaptivityPhase(const ScheduleOptions& options);
+/// The optimization phases: one, "optimize", for the mean model; for another shape model the
+/// mean-model phase "optimize" (when meanModelIterations exceeds the completed iterations) and
+/// "optimize_<model>", which share one regularization schedule over the optimization iterations.
+std::vector<PhaseSettings> optimizationPhases(const ScheduleOptions& options);
+/// The last of optimizationPhases(options) (the shape model's phase).
 PhaseSettings optimizationPhase(const ScheduleOptions& options);
 
 /// The whole plan for systems that start with `counts` particles per domain type. Throws
@@ -104,6 +114,13 @@ struct ConvergenceIssue {
   std::string what;    ///< "procrustes", "initial_alignment", ...
   std::string detail;  ///< the shape or phase
   int count = 0;       ///< how many times
+};
+
+/// A shape model fitted on a shape matrix (Schedule::fitShapeModel).
+struct FittedShapeModel {
+  std::shared_ptr<ShapeModel> model;
+  Matrix shapes;     ///< Y: rows = features, one column per shape (the term's units)
+  Matrix residuals;  ///< R = Y - model(Y)
 };
 
 struct ScheduleResult {
@@ -151,6 +168,16 @@ public:
   const Optimizer<D>& optimizer() const { return *optimizer_; }
   ParticleSystem<D>& system() { return system_; }
 
+  /// Whether the plan has a phase that optimizes with the shape model (options().shapeModel).
+  bool hasShapeModelPhase() const;
+  /// The shape model of options() fitted on the system's current particles, on the shape matrix
+  /// as the optimization's correspondence term sees it (rows = features, one column per shape;
+  /// with the default position feature: world coordinates / shapeSpaceUnit()). A fresh model
+  /// from the registry, so the fit is the same whether the run was resumed or not.
+  FittedShapeModel fitShapeModel() const;
+  /// True when the features are the default positions (then shape-space = world / shapeSpaceUnit()).
+  bool positionFeatures() const { return positionFeatures_; }
+
   /// Surface samples of every domain (computed once): coverage split and coverage figure.
   const std::vector<std::vector<PointD<D>>>& surfaceSamples();
 
@@ -164,6 +191,8 @@ private:
   ScheduleOptions options_;
   bool initializeOnly_;
   double shapeSpaceUnit_ = 1.0;
+  typename FeatureShapeMatrix<D>::FeatureList features_;
+  bool positionFeatures_ = false;
   std::unique_ptr<Optimizer<D>> optimizer_;
   std::vector<PlannedPhase> phases_;
   ScheduleProgress progress_;

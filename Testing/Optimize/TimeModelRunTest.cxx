@@ -1,0 +1,203 @@
+// pssm-optimize runs with the time models (issue 11): spheres whose radius grows linearly with the
+// explanatory variable, so the fitted slope of every particle is known (radial, length b in world
+// units); the mixed-effects files; resume; bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include "OptimizeTestSupport.h"
+#include "pssm/IO/ParticleFile.h"
+#include "pssm/Optimize/OptimizeParameters.h"
+#include "pssm/Optimize/OptimizeRun.h"
+
+using namespace pssm;
+using namespace pssm::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kA = 6.0, kB = 0.8;  // radius a + b t (world units)
+
+/// n spheres centred at the origin, radius a + b t_i with t_i = i, on `size` voxels of `spacing`.
+std::vector<std::string> makeGrowingSpheres(const std::string& dir, int n, int size, double spacing) {
+  std::vector<std::string> files;
+  for (int i = 0; i < n; ++i) {
+    const double r = kA + kB * i;
+    files.push_back(dir + "/sph" + std::to_string(i) + ".nrrd");
+    writeAnalyticDT<3>(files.back(), size, spacing, [&](const PointD<3>& x) { return x.norm() - r; });
+  }
+  return files;
+}
+
+std::string xmlFor(const std::vector<std::string>& inputs, const std::string& extra) {
+  std::string s = "<?xml version=\"1.0\" ?>\n<inputs>\n";
+  for (const auto& f : inputs) s += fs::path(f).filename().string() + "\n";
+  s += "</inputs>\n<explanatory_variable>";
+  for (std::size_t i = 0; i < inputs.size(); ++i) s += std::to_string(i) + " ";
+  return s + "</explanatory_variable>\n<output_dir>out</output_dir>\n" + extra;
+}
+
+RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions options = {}) {
+  const std::string path = dir + "/params.xml";
+  std::ofstream(path) << xml;
+  const Parameters p = parseParameterFile(path, optimizeParameterTable());
+  options.showProgress = false;
+  return runOptimization(optimizeSettingsFrom(p), p, options);
+}
+
+const std::string kRun =
+    "<number_of_particles>32</number_of_particles>\n<iterations_per_split>8</iterations_per_split>\n"
+    "<optimization_iterations>16</optimization_iterations>\n<starting_regularization>10</starting_regularization>\n"
+    "<ending_regularization>0.1</ending_regularization>\n<procrustes_interval>2</procrustes_interval>\n"
+    "<procrustes_scaling>0</procrustes_scaling>\n<checkpointing_interval>5</checkpointing_interval>\n"
+    "<save_init_splits>0</save_init_splits>\n";
+
+struct SlopeStats {
+  double meanLength = 0, worstLength = 0, minCosine = 1;
+};
+
+/// |slope| per particle against b, and the cosine of slope with the radial direction of the mean
+/// world position (the spheres are concentric, so the true slope is b times that direction).
+SlopeStats slopeStats(const std::string& out, int shapes) {
+  const PointMatrix slope = readParticles(out + "/slope");
+  PointMatrix mean = PointMatrix::Zero(slope.rows(), 3);
+  for (int i = 0; i < shapes; ++i) mean += readParticles(out + "/sph" + std::to_string(i) + "_world.particles");
+  mean /= shapes;
+  const Vector3 centre = mean.colwise().mean().transpose();
+  SlopeStats s;
+  for (Eigen::Index p = 0; p < slope.rows(); ++p) {
+    const Vector3 g = slope.row(p).transpose();
+    const Vector3 radial = (mean.row(p).transpose() - centre).normalized();
+    s.meanLength += g.norm() / double(slope.rows());
+    s.worstLength = std::max(s.worstLength, std::abs(g.norm() - kB));
+    s.minCosine = std::min(s.minCosine, g.dot(radial) / g.norm());
+  }
+  return s;
+}
+
+}  // namespace
+
+// The known answer: |slope| = b = 0.8 world units per unit t, radial, for every particle; the
+// same in world units when the images have another spacing (the term works in 1/spacing units).
+TEST(TimeModelRun, RegressionSlopeOfGrowingSpheresIsTheGrowthRate) {
+  for (const auto& [size, spacing] : {std::pair{32, 1.0}, std::pair{40, 0.8}}) {
+    const std::string dir = freshDirectory("tm-regression-" + std::to_string(size));
+    const auto inputs = makeGrowingSpheres(dir, 6, size, spacing);
+    const RunSummary sum = runXml(dir, xmlFor(inputs, kRun));
+    ASSERT_FALSE(sum.phases.empty());
+    EXPECT_EQ(sum.phases.back().name, "optimize_regression");
+    const SlopeStats st = slopeStats(dir + "/out", 6);
+    std::cout << "spacing " << spacing << ": mean |slope| " << st.meanLength << " (b = " << kB << "), worst |(|slope| - b)| "
+              << st.worstLength << ", min cos(slope, radial) " << st.minCosine << "\n";
+    EXPECT_NEAR(st.meanLength, kB, 0.02 * kB) << spacing;  // measured 0.07%
+    EXPECT_LT(st.worstLength, 0.05 * kB) << spacing;  // measured 0.010 (1.2%)
+    EXPECT_GT(st.minCosine, 0.99) << spacing;  // measured 0.997
+    const PointMatrix intercept = readParticles(dir + "/out/intercept");
+    ASSERT_EQ(intercept.rows(), 32);
+    const auto j = nlohmann::json::parse(readFileBytes(dir + "/out/regression.json"));
+    EXPECT_EQ(j.at("model"), "regression");
+    EXPECT_EQ(j.at("shape_space_unit").get<double>(), spacing);
+    EXPECT_EQ(j.at("explanatory_variable").size(), 6u);
+    EXPECT_EQ(j.at("shapes").at(5), "sph5");
+    ASSERT_EQ(j.at("slope").size(), 32u);
+    // the JSON holds the same numbers as the text file (which rounds them)
+    EXPECT_NEAR(j["slope"][7][2].get<double>(), readParticles(dir + "/out/slope")(7, 2), 1e-9);
+    // a radius that is exactly linear in t: the regression explains nearly all the variance
+    EXPECT_GT(j.at("r_squared").get<double>(), 0.95);
+    EXPECT_FALSE(fs::exists(dir + "/out/sloperand"));
+  }
+}
+
+// A mean-model stage inside the optimization (mean_model_iterations), then the regression: two
+// phases on one alpha schedule that ends at ending_regularization; resume across the switch.
+TEST(TimeModelRun, MeanModelStageThenRegressionResumesToTheSameFiles) {
+  const std::string dir = freshDirectory("tm-resume");
+  const auto inputs = makeGrowingSpheres(dir, 5, 32, 1.0);
+  const std::string xml = xmlFor(inputs, kRun + "<mean_model_iterations>6</mean_model_iterations>\n");
+  const RunSummary sum = runXml(dir, xml);
+  ASSERT_GE(sum.phases.size(), 2u);
+  EXPECT_EQ(sum.phases[sum.phases.size() - 2].name, "optimize");
+  EXPECT_EQ(sum.phases[sum.phases.size() - 2].iterations, 6);
+  EXPECT_EQ(sum.phases.back().name, "optimize_regression");
+  EXPECT_EQ(sum.phases.back().iterations, 10);
+  EXPECT_EQ(sum.finalAlpha, 0.1);
+  const std::string log = readFileBytes(dir + "/out/energy.csv");
+  EXPECT_NE(log.find("\noptimize,5,"), std::string::npos);
+  EXPECT_NE(log.find("\noptimize_regression,9,"), std::string::npos);
+  std::vector<std::string> names = {"slope", "intercept", "regression.json", "energy.csv", "sph3_world.particles"};
+  std::vector<std::string> ref;
+  for (const auto& n : names) ref.push_back(readFileBytes(dir + "/out/" + n));
+  // the split rounds take 5 x 8 = 40 iterations (1->2->...->32): stop inside the mean stage,
+  // at the switch and inside the regression phase
+  for (long stopAt : {43L, 46L, 50L}) {
+    fs::remove_all(dir + "/out");
+    RunOptions interrupted;
+    interrupted.stopAfterIterations = stopAt;
+    EXPECT_TRUE(runXml(dir, xml, interrupted).interrupted);
+    EXPECT_FALSE(fs::exists(dir + "/out/slope"));
+    RunOptions resume;
+    resume.resume = true;
+    runXml(dir, xml, resume);
+    for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(ref[i], readFileBytes(dir + "/out/" + names[i])) << names[i] << " " << stopAt;
+  }
+}
+
+// timepts_per_subject 2: mixed effects over 4 subjects x 2 visits; the reference's four files
+// and mixed_effects.json with one random effect per subject and particle.
+TEST(TimeModelRun, MixedEffectsWritesItsFiles) {
+  const std::string dir = freshDirectory("tm-mixed");
+  const auto inputs = makeGrowingSpheres(dir, 8, 32, 1.0);
+  const RunSummary sum = runXml(dir, xmlFor(inputs, kRun + "<timepts_per_subject>2</timepts_per_subject>\n"));
+  EXPECT_EQ(sum.phases.back().name, "optimize_mixed_effects");
+  EXPECT_EQ(readParticles(dir + "/out/slope").rows(), 32);
+  EXPECT_EQ(readParticles(dir + "/out/intercept").rows(), 32);
+  const PointMatrix sr = readParticles(dir + "/out/sloperand", 12);  // 4 subjects x 3 coordinates a line
+  const PointMatrix ir = readParticles(dir + "/out/interceptrand", 12);
+  EXPECT_EQ(sr.rows(), 32);
+  EXPECT_EQ(ir.rows(), 32);
+  const auto j = nlohmann::json::parse(readFileBytes(dir + "/out/mixed_effects.json"));
+  EXPECT_EQ(j.at("model"), "mixed_effects");
+  EXPECT_EQ(j.at("subjects"), nlohmann::json::array({"0", "1", "2", "3"}));
+  EXPECT_EQ(j.at("subject_of_shape").at(3), "1");
+  ASSERT_EQ(j.at("random_effects").size(), 4u);
+  EXPECT_NEAR(j["random_effects"]["2"]["slope"][5][1].get<double>(), sr(5, 2 * 3 + 1), 1e-9);
+  ASSERT_EQ(j.at("sigma2").size(), 32u);
+  ASSERT_EQ(j.at("D").at(0).size(), 3u);
+  EXPECT_GE(j["D"][0][0][0].get<double>(), 0.0);
+  EXPECT_GE(j.at("v_epsilon").get<double>(), 0.0);
+  // the same growth for every subject: the fixed slope is the growth rate, as in the regression
+  double mean = 0;
+  const PointMatrix slope = readParticles(dir + "/out/slope");
+  for (Eigen::Index p = 0; p < slope.rows(); ++p) mean += slope.row(p).norm() / double(slope.rows());
+  std::cout << "mixed effects: mean |fixed slope| " << mean << " (b = " << kB << ")\n";
+  EXPECT_NEAR(mean, kB, 0.02 * kB);  // measured 0.8008
+}
+
+TEST(TimeModelRun, ExplanatoryCountMismatchExitsWith2NamingTheTag) {
+  const std::string dir = freshDirectory("tm-bad");
+  const auto inputs = makeGrowingSpheres(dir, 3, 32, 1.0);
+  std::string xml = xmlFor(inputs, kRun);
+  xml.replace(xml.find("<explanatory_variable>"), std::string("<explanatory_variable>0 1 2 ").size(),
+              "<explanatory_variable>0 1 ");
+  std::ofstream(dir + "/p.xml") << xml;
+  const std::string cmd = std::string(PSSM_TOOL_DIR) + "/pssm-optimize --quiet " + dir + "/p.xml 2> " + dir + "/err.txt";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string err = readFileBytes(dir + "/err.txt");
+  EXPECT_NE(err.find("<explanatory_variable> has 2 values but there are 3 shapes"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir + "/out/slope"));
+  // a mean-model stage that leaves the time model nothing: exit 2 naming the tag
+  std::ofstream(dir + "/q.xml") << xmlFor(inputs, kRun + "<mean_model_iterations>16</mean_model_iterations>\n");
+  const std::string cmd2 = std::string(PSSM_TOOL_DIR) + "/pssm-optimize --quiet " + dir + "/q.xml 2> " + dir + "/err2.txt";
+  const int rc2 = std::system(cmd2.c_str());
+  ASSERT_TRUE(WIFEXITED(rc2));
+  EXPECT_EQ(WEXITSTATUS(rc2), 2);
+  EXPECT_NE(readFileBytes(dir + "/err2.txt").find("<mean_model_iterations> 16 leaves no optimization iteration"),
+            std::string::npos)
+      << readFileBytes(dir + "/err2.txt");
+}

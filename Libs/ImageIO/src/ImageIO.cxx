@@ -1,6 +1,10 @@
 #include "pssm/IO/ImageIO.h"
 
+#include <itkDataObject.h>
 #include <itkImageFileReader.h>
+#include <itkImageSource.h>
+#include <itkMultiThreaderBase.h>
+#include <itkOutputWindow.h>
 #include <itkImageFileWriter.h>
 #include <itkImageIOFactory.h>
 #include <itkImageRegionConstIterator.h>
@@ -20,6 +24,18 @@ namespace pssm {
 void registerImageIOFactories() {
   static std::once_flag once;
   std::call_once(once, [] {
+    // ITK 5.2 creates its global singletons lazily and inserts them into one unguarded
+    // std::map (itk::SingletonIndex): two threads touching one for the first time at once
+    // corrupt that map (seen: pssm-groom segfaulting in DataObject::GetGlobalReleaseDataFlag
+    // when subjects are read in parallel). Touch them here, once, before any parallel use.
+    itk::Object::GetGlobalWarningDisplay();
+    itk::DataObject::GetGlobalReleaseDataFlag();
+    itk::ObjectFactoryBase::GetRegisteredFactories();
+    itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads();
+    itk::MultiThreaderBase::GetGlobalMaximumNumberOfThreads();
+    itk::MultiThreaderBase::GetGlobalDefaultThreader();
+    itk::ImageSourceCommon::GetGlobalDefaultSplitter();
+    itk::OutputWindow::GetInstance();
     itk::NrrdImageIOFactory::RegisterOneFactory();
     itk::NiftiImageIOFactory::RegisterOneFactory();
     itk::MetaImageIOFactory::RegisterOneFactory();

@@ -32,7 +32,9 @@ typename FloatImage<D>::Pointer readImage(const std::string& path);
 template <unsigned D>
 void writeImage(const std::string& path, const FloatImage<D>* image, bool compress = true);
 
-/// Registers the ITK IO factories ParticleSSM supports (idempotent; called by the functions above).
+/// Registers the ITK IO factories ParticleSSM supports and creates ITK's global singletons, once
+/// and thread-safely (idempotent; called by the functions above, so the first image read or
+/// written makes later parallel ITK use safe).
 void registerImageIOFactories();
 
 }  // namespace pssm

@@ -37,14 +37,6 @@ std::string xmlFor(const std::vector<std::string>& inputs, const std::string& ex
   return s + "</inputs>\n<output_dir>out</output_dir>\n" + extra;
 }
 
-RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions options = {}) {
-  const std::string path = dir + "/params.xml";
-  std::ofstream(path) << xml;
-  const Parameters p = parseParameterFile(path, optimizeParameterTable());
-  options.showProgress = false;
-  return runOptimization(optimizeSettingsFrom(p), p, options);
-}
-
 const std::string kSmall =
     "<number_of_particles>100</number_of_particles>\n<iterations_per_split>6</iterations_per_split>\n"
     "<optimization_iterations>12</optimization_iterations>\n<starting_regularization>10</starting_regularization>\n"

@@ -119,11 +119,16 @@ std::vector<double> nearestNeighbourDistances(const PointMatrix& points) {
   return out;
 }
 
-RunSummary runParameterFile(const std::string& xml) {
-  const Parameters p = parseParameterFile(xml, optimizeParameterTable());
-  RunOptions o;
-  o.showProgress = false;
-  return runOptimization(optimizeSettingsFrom(p), p, o);
+RunSummary runParameterFile(const std::string& path, RunOptions options) {
+  const Parameters p = parseParameterFile(path, optimizeParameterTable());
+  options.showProgress = false;
+  return runOptimization(optimizeSettingsFrom(p), p, options);
+}
+
+RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions options) {
+  const std::string path = dir + "/params.xml";
+  std::ofstream(path) << xml;
+  return runParameterFile(path, options);
 }
 
 std::string readFileBytes(const std::string& path) {

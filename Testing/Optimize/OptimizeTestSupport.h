@@ -33,8 +33,10 @@ Vector pcaEigenvalues(const std::vector<std::string>& particleFiles, int dim = 3
 /// Each point's distance to its nearest other point (brute force; rows of `points`).
 std::vector<double> nearestNeighbourDistances(const PointMatrix& points);
 
-/// Parse `xml` with the optimize table and run it (no progress output).
-RunSummary runParameterFile(const std::string& xml);
+/// Parse the parameter file at `path` with the optimize table and run it (no progress output).
+RunSummary runParameterFile(const std::string& path, RunOptions options = {});
+/// Write `xml` as dir/params.xml and run it (relative paths resolve against dir).
+RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions options = {});
 
 std::string readFileBytes(const std::string& path);
 /// A fresh empty directory under the system temp folder.

@@ -32,12 +32,6 @@ std::string xmlFor(const std::vector<std::string>& inputs, const std::string& ex
   return s + "</inputs>\n<output_dir>out</output_dir>\n<checkpointing_interval>0</checkpointing_interval>\n" + extra;
 }
 
-RunSummary runXml(const std::string& dir, const std::string& xml) {
-  const std::string path = dir + "/params.xml";
-  std::ofstream(path) << xml;
-  return runParameterFile(path);
-}
-
 struct LogRow {
   std::string phase;
   int iteration = 0;

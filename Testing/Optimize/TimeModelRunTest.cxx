@@ -41,14 +41,6 @@ std::string xmlFor(const std::vector<std::string>& inputs, const std::string& ex
   return s + "</explanatory_variable>\n<output_dir>out</output_dir>\n" + extra;
 }
 
-RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions options = {}) {
-  const std::string path = dir + "/params.xml";
-  std::ofstream(path) << xml;
-  const Parameters p = parseParameterFile(path, optimizeParameterTable());
-  options.showProgress = false;
-  return runOptimization(optimizeSettingsFrom(p), p, options);
-}
-
 const std::string kRun =
     "<number_of_particles>32</number_of_particles>\n<iterations_per_split>8</iterations_per_split>\n"
     "<optimization_iterations>16</optimization_iterations>\n<starting_regularization>10</starting_regularization>\n"

@@ -142,12 +142,12 @@ PhaseSettings adaptivityPhase(const ScheduleOptions& o) {
   return p;
 }
 
-std::vector<PhaseSettings> optimizationPhases(const ScheduleOptions& o) {
+std::vector<PhaseSettings> optimizationPhases(const ScheduleOptions& o, int shapes) {
   const int total = o.optimizationIterations - o.optimizationIterationsCompleted;
   const bool entropy = o.startingRegularization != o.endingRegularization;
   if (o.shapeModel == "mean") {
     PhaseSettings p = phaseBase(o, "optimize", total, o.relativeWeighting, entropy, o.optCriterion, o.adaptivityStrength);
-    if (entropy) p.correspondence = std::make_shared<EnsembleEntropyTerm>(shapeModelType(o.shapeModel).make(o.shapeModelInput, 0));
+    if (entropy) p.correspondence = std::make_shared<EnsembleEntropyTerm>(shapeModelType(o.shapeModel).make(o.shapeModelInput, shapes));
     else p.correspondence = std::make_shared<MeanEnergyTerm>();
     return {p};
   }
@@ -168,16 +168,17 @@ std::vector<PhaseSettings> optimizationPhases(const ScheduleOptions& o) {
   // looking at the regularization, notes §4.9); with start = end its alpha is constant.
   PhaseSettings p = phaseBase(o, "optimize_" + o.shapeModel, total - meanIterations, o.relativeWeighting, true,
                               o.optCriterion, o.adaptivityStrength);
-  p.correspondence = std::make_shared<EnsembleEntropyTerm>(shapeModelType(o.shapeModel).make(o.shapeModelInput, 0));
+  p.correspondence = std::make_shared<EnsembleEntropyTerm>(shapeModelType(o.shapeModel).make(o.shapeModelInput, shapes));
   p.regularizationOffset = meanIterations;
   p.regularizationIterations = total;
   out.push_back(p);
   return out;
 }
 
-PhaseSettings optimizationPhase(const ScheduleOptions& o) { return optimizationPhases(o).back(); }
+PhaseSettings optimizationPhase(const ScheduleOptions& o, int shapes) { return optimizationPhases(o, shapes).back(); }
 
-std::vector<PlannedPhase> planPhases(const ScheduleOptions& o, const std::vector<int>& start, bool initializeOnly) {
+std::vector<PlannedPhase> planPhases(const ScheduleOptions& o, const std::vector<int>& start, bool initializeOnly,
+                                     int shapes) {
   const int mode = o.processingMode, dps = int(o.numberOfParticles.size());
   if (int(start.size()) != dps)
     throw InvalidArgument("planPhases: " + std::to_string(start.size()) + " particle counts for " +
@@ -214,7 +215,7 @@ std::vector<PlannedPhase> planPhases(const ScheduleOptions& o, const std::vector
     phases.push_back(ph);
   }
   if ((mode >= 2 || mode == -2) && o.optimizationIterations - o.optimizationIterationsCompleted > 0) {
-    for (PhaseSettings& p : optimizationPhases(o)) {
+    for (PhaseSettings& p : optimizationPhases(o, shapes)) {
       PlannedPhase ph;
       ph.settings = std::move(p);
       phases.push_back(ph);
@@ -255,13 +256,7 @@ Schedule<D>::Schedule(ParticleSystem<D>& system, ScheduleOptions options, bool i
   optimizer_ = std::make_unique<Optimizer<D>>(system_, options_.optimizer, features);
   std::vector<int> counts;
   for (int d = 0; d < system_.domainsPerShape(); ++d) counts.push_back(system_.numParticles(d));
-  phases_ = planPhases(options_, counts, initializeOnly_);
-  const std::string modelPhase = options_.shapeModel == "mean" ? "optimize" : "optimize_" + options_.shapeModel;
-  for (auto& ph : phases_)  // the shape model sees the run's shapes
-    if (ph.settings.name == modelPhase && ph.settings.correspondence &&
-        ph.settings.correspondence->usesRegularization())
-      ph.settings.correspondence = std::make_shared<EnsembleEntropyTerm>(
-          shapeModelType(options_.shapeModel).make(options_.shapeModelInput, system_.numShapes()));
+  phases_ = planPhases(options_, counts, initializeOnly_, system_.numShapes());  // the model sees the run's shapes
   progress_.phaseSeconds.assign(phases_.size(), 0.0);
   progress_.phaseCoverage.assign(phases_.size(), 0.0);
   progress_.phaseCoverageMean.assign(phases_.size(), 0.0);

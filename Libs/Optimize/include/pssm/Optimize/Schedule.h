@@ -80,14 +80,15 @@ PhaseSettings adaptivityPhase(const ScheduleOptions& options);
 /// The optimization phases: one, "optimize", for the mean model; for another shape model the
 /// mean-model phase "optimize" (when meanModelIterations exceeds the completed iterations) and
 /// "optimize_<model>", which share one regularization schedule over the optimization iterations.
-std::vector<PhaseSettings> optimizationPhases(const ScheduleOptions& options);
+/// `shapes`: the run's shape count, checked by the shape model against its input (0: unchecked).
+std::vector<PhaseSettings> optimizationPhases(const ScheduleOptions& options, int shapes = 0);
 /// The last of optimizationPhases(options) (the shape model's phase).
-PhaseSettings optimizationPhase(const ScheduleOptions& options);
+PhaseSettings optimizationPhase(const ScheduleOptions& options, int shapes = 0);
 
 /// The whole plan for systems that start with `counts` particles per domain type. Throws
 /// InvalidArgument when the processing mode skips initialization but counts are not the targets.
 std::vector<PlannedPhase> planPhases(const ScheduleOptions& options, const std::vector<int>& counts,
-                                     bool initializeOnly = false);
+                                     bool initializeOnly = false, int shapes = 0);
 
 /// What a phase ended with.
 struct PhaseReport {

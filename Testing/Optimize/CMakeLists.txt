@@ -44,3 +44,12 @@ pssm_add_gtest(NAME OptimizeTimeModelRunTests
   SOURCES TimeModelRunTest.cxx
   LIBS pssmOptimizeTestSupport nlohmann_json::nlohmann_json
   LABEL integration)
+
+# pssm-permute (issue 11): re-optimizing permutation tests, shards, merge, resume, MPI.
+pssm_add_gtest(NAME OptimizePermuteTests
+  SOURCES PermuteToolTest.cxx
+  LIBS pssmOptimizeTestSupport nlohmann_json::nlohmann_json
+  LABEL integration)
+if(PSSM_PERMUTE_MPI)
+  target_compile_definitions(OptimizePermuteTests PRIVATE PSSM_PERMUTE_MPI=1)
+endif()

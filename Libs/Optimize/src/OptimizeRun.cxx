@@ -14,6 +14,7 @@
 #include "pssm/Common/Threads.h"
 #include "pssm/IO/ImageIO.h"
 #include "pssm/IO/ParticleFile.h"
+#include "RunSetup.h"
 #include "pssm/Optimize/Checkpoint.h"
 #include "pssm/Optimize/DomainRegistry.h"
 #include "pssm/Optimize/Schedule.h"
@@ -57,62 +58,10 @@ private:
 /// there are none) and the fixed landmarks.
 template <unsigned D>
 void Run<D>::setup() {
-  const int dps = s_.domainsPerShape, N = s_.numberOfShapes();
-  system_ = std::make_unique<ParticleSystem<D>>(N, dps);
-  for (int dom = 0; dom < s_.totalDomains(); ++dom) {
-    const std::string& input = s_.inputs[std::size_t(dom)];
-    std::shared_ptr<SurfaceDomain<D>> domain = makeDomain<D>(s_.domainType, DomainSource{input, dom, &s_});
-    ConstraintSet<D> cs;
-    const auto& planes = s_.planes[std::size_t(dom)];
-    const auto& spheres = s_.spheres[std::size_t(dom)];
-    if constexpr (D == 3) {
-      for (const auto& p : planes) cs.planes.push_back(PlaneConstraint<3>::fromPointNormal(p.point, p.normal));
-      for (const auto& sp : spheres) cs.spheres.push_back(SphereConstraint<3>::fromSignedRadius(sp.center, sp.radius));
-    } else if (!planes.empty() || !spheres.empty()) {
-      throw InvalidArgument(input + ": cutting planes and spheres need 3D distance transforms");
-    }
-    domain->setConstraints(cs);
-    system_->setDomain(dom, domain);
-  }
-  auto perShape = [&](const std::string& file, const char* what) {
-    std::vector<Matrix4> T = readTransformFile(file);
-    if (int(T.size()) != N && int(T.size()) != s_.totalDomains())
-      throw InvalidArgument(file + ": " + std::to_string(T.size()) + " transforms; " + what + " needs one per shape (" +
-                            std::to_string(N) + ") or per domain (" + std::to_string(s_.totalDomains()) + ")");
-    std::vector<TransformD<D>> out;
-    for (int sh = 0; sh < N; ++sh) out.push_back(detail::fromMatrix4<D>(T[std::size_t(int(T.size()) == N ? sh : sh * dps)]));
-    return out;
-  };
-  if (!s_.prefixTransformFile.empty()) {
-    auto T = perShape(s_.prefixTransformFile, "<prefix_transform_file>");
-    for (int sh = 0; sh < N; ++sh) system_->setPrefixTransform(sh, T[std::size_t(sh)]);
-  }
-  if (!s_.transformFile.empty()) {
-    auto T = perShape(s_.transformFile, "<transform_file>");
-    for (int sh = 0; sh < N; ++sh) system_->setProcrustesTransform(sh, T[std::size_t(sh)]);
-  }
-  if (!s_.pointFiles.empty()) {
-    std::vector<PositionsD<D>> pos;
-    for (const auto& f : s_.pointFiles) pos.push_back(readParticles(f, int(D)));
-    for (int dom = 0; dom < s_.totalDomains(); ++dom)
-      if (pos[std::size_t(dom)].rows() > s_.schedule.numberOfParticles[std::size_t(dom % dps)])
-        throw InvalidArgument(s_.pointFiles[std::size_t(dom)] + ": " + std::to_string(pos[std::size_t(dom)].rows()) +
-                              " particles, more than <number_of_particles> " +
-                              std::to_string(s_.schedule.numberOfParticles[std::size_t(dom % dps)]));
-    for (int d : s_.fixedDomains) system_->setDomainFixed(d, true);
-    system_->setAllLocalPositions(pos);
-  }
-  ScheduleOptions so = s_.schedule;
-  so.initialAlignment = so.initialAlignment && s_.transformFile.empty();  // given transforms are the alignment
-  schedule_ = std::make_unique<Schedule<D>>(*system_, so, opt_.initializeOnly);
-  std::vector<std::string> names;
-  for (const auto& in : s_.inputs) names.push_back(subjectStem(in));
-  schedule_->setDomainNames(names);
-  for (const auto& [dom, i] : s_.fixedLandmarks) {
-    if (i < 0 || i >= system_->numParticles(system_->typeOf(dom)))
-      throw InvalidArgument("<fixed_landmarks>: domain " + std::to_string(dom) + " has no particle " + std::to_string(i));
-    system_->setParticleFixed(dom, i, true);
-  }
+  system_ = detail::buildParticleSystem<D>(s_);
+  schedule_ = std::make_unique<Schedule<D>>(*system_, detail::scheduleOptionsOf(s_), opt_.initializeOnly);
+  schedule_->setDomainNames(detail::domainNames(s_));
+  detail::markFixedLandmarks(*system_, s_);
 }
 
 template <unsigned D>
@@ -291,15 +240,8 @@ RunSummary Run<D>::execute() {
 }  // namespace
 
 RunSummary runOptimization(const OptimizeSettings& settings, const Parameters& params, const RunOptions& options) {
-  if (settings.inputs.empty()) throw InvalidArgument("no <inputs>");
-  const DomainType* type = findDomainType(settings.domainType);
-  if (!type)
-    throw InvalidArgument("<domain_type> '" + settings.domainType + "' is not a domain type (known: " +
-                          domainTypeNames() + ")");
-  const int dim = type->dimensionOf(settings.inputs.front());
-  if (dim == 2) return Run<2>(settings, params, options).execute();
-  if (dim == 3) return Run<3>(settings, params, options).execute();
-  throw InvalidArgument(settings.inputs.front() + ": " + std::to_string(dim) + "D input; domains must be 2D or 3D");
+  if (detail::runDimension(settings) == 2) return Run<2>(settings, params, options).execute();
+  return Run<3>(settings, params, options).execute();
 }
 
 }  // namespace pssm

@@ -283,11 +283,11 @@ long Schedule<D>::plannedIterations() const {
 }
 
 template <unsigned D>
-bool Schedule<D>::hasShapeModelPhase() const {
+int Schedule<D>::shapeModelPhase() const {
   const std::string modelPhase = options_.shapeModel == "mean" ? "optimize" : "optimize_" + options_.shapeModel;
-  for (const auto& ph : phases_)
-    if (ph.settings.name == modelPhase) return true;
-  return false;
+  for (std::size_t pi = 0; pi < phases_.size(); ++pi)
+    if (phases_[pi].settings.name == modelPhase) return int(pi);
+  return -1;
 }
 
 template <unsigned D>
@@ -414,9 +414,10 @@ void Schedule<D>::restore(const ScheduleProgress& progress, const OptimizerState
 }
 
 template <unsigned D>
-ScheduleResult Schedule<D>::run(const Callbacks& cb) {
+ScheduleResult Schedule<D>::run(const Callbacks& cb, int endPhase) {
   ScheduleResult result;
-  for (int pi = progress_.phaseIndex; pi < int(phases_.size()); ++pi) {
+  const int end = endPhase >= 0 ? std::min(endPhase, int(phases_.size())) : int(phases_.size());
+  for (int pi = progress_.phaseIndex; pi < end; ++pi) {
     PlannedPhase& ph = phases_[std::size_t(pi)];
     progress_.phaseIndex = pi;
     if (!progress_.inPhase) {

@@ -158,8 +158,9 @@ public:
   /// The shape-space unit of the default position feature (length per feature unit).
   double shapeSpaceUnit() const { return shapeSpaceUnit_; }
 
-  /// Run from progress() to the end (or until a callback stops it).
-  ScheduleResult run(const Callbacks& callbacks = {});
+  /// Run from progress() to the end (or until a callback stops it). endPhase >= 0: stop before
+  /// that phase (progress() then stands at its start; restore() elsewhere continues from there).
+  ScheduleResult run(const Callbacks& callbacks = {}, int endPhase = -1);
 
   const ScheduleProgress& progress() const { return progress_; }
   /// Continue a run: progress and optimizer state as they were saved (positions and transforms
@@ -170,7 +171,10 @@ public:
   ParticleSystem<D>& system() { return system_; }
 
   /// Whether the plan has a phase that optimizes with the shape model (options().shapeModel).
-  bool hasShapeModelPhase() const;
+  bool hasShapeModelPhase() const { return shapeModelPhase() >= 0; }
+  /// The index of that phase, -1 when none. The phases before it do not depend on the shape
+  /// model's input (covariates, subjects): pssm-permute runs them once for every permutation.
+  int shapeModelPhase() const;
   /// The shape model of options() fitted on the system's current particles, on the shape matrix
   /// as the optimization's correspondence term sees it (rows = features, one column per shape;
   /// with the default position feature: world coordinates / shapeSpaceUnit()). A fresh model
@@ -181,6 +185,8 @@ public:
 
   /// Surface samples of every domain (computed once): coverage split and coverage figure.
   const std::vector<std::vector<PointD<D>>>& surfaceSamples();
+  /// Use these samples (another schedule's surfaceSamples() on the same domains) instead.
+  void setSurfaceSamples(std::vector<std::vector<PointD<D>>> samples) { samples_ = std::move(samples); }
 
 private:
   void placeFirstParticles();

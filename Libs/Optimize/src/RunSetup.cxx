@@ -1,0 +1,99 @@
+#include "RunSetup.h"
+
+#include "RunOutputs.h"
+
+#include "pssm/Common/Exceptions.h"
+#include "pssm/Common/FileNames.h"
+#include "pssm/IO/ParticleFile.h"
+#include "pssm/Optimize/DomainRegistry.h"
+
+namespace pssm::detail {
+
+template <unsigned D>
+std::unique_ptr<ParticleSystem<D>> buildParticleSystem(const OptimizeSettings& s) {
+  const int dps = s.domainsPerShape, N = s.numberOfShapes();
+  auto system = std::make_unique<ParticleSystem<D>>(N, dps);
+  for (int dom = 0; dom < s.totalDomains(); ++dom) {
+    const std::string& input = s.inputs[std::size_t(dom)];
+    std::shared_ptr<SurfaceDomain<D>> domain = makeDomain<D>(s.domainType, DomainSource{input, dom, &s});
+    ConstraintSet<D> cs;
+    const auto& planes = s.planes[std::size_t(dom)];
+    const auto& spheres = s.spheres[std::size_t(dom)];
+    if constexpr (D == 3) {
+      for (const auto& p : planes) cs.planes.push_back(PlaneConstraint<3>::fromPointNormal(p.point, p.normal));
+      for (const auto& sp : spheres) cs.spheres.push_back(SphereConstraint<3>::fromSignedRadius(sp.center, sp.radius));
+    } else if (!planes.empty() || !spheres.empty()) {
+      throw InvalidArgument(input + ": cutting planes and spheres need 3D distance transforms");
+    }
+    domain->setConstraints(cs);
+    system->setDomain(dom, domain);
+  }
+  auto perShape = [&](const std::string& file, const char* what) {
+    std::vector<Matrix4> T = readTransformFile(file);
+    if (int(T.size()) != N && int(T.size()) != s.totalDomains())
+      throw InvalidArgument(file + ": " + std::to_string(T.size()) + " transforms; " + what + " needs one per shape (" +
+                            std::to_string(N) + ") or per domain (" + std::to_string(s.totalDomains()) + ")");
+    std::vector<TransformD<D>> out;
+    for (int sh = 0; sh < N; ++sh) out.push_back(fromMatrix4<D>(T[std::size_t(int(T.size()) == N ? sh : sh * dps)]));
+    return out;
+  };
+  if (!s.prefixTransformFile.empty()) {
+    auto T = perShape(s.prefixTransformFile, "<prefix_transform_file>");
+    for (int sh = 0; sh < N; ++sh) system->setPrefixTransform(sh, T[std::size_t(sh)]);
+  }
+  if (!s.transformFile.empty()) {
+    auto T = perShape(s.transformFile, "<transform_file>");
+    for (int sh = 0; sh < N; ++sh) system->setProcrustesTransform(sh, T[std::size_t(sh)]);
+  }
+  if (!s.pointFiles.empty()) {
+    std::vector<PositionsD<D>> pos;
+    for (const auto& f : s.pointFiles) pos.push_back(readParticles(f, int(D)));
+    for (int dom = 0; dom < s.totalDomains(); ++dom)
+      if (pos[std::size_t(dom)].rows() > s.schedule.numberOfParticles[std::size_t(dom % dps)])
+        throw InvalidArgument(s.pointFiles[std::size_t(dom)] + ": " + std::to_string(pos[std::size_t(dom)].rows()) +
+                              " particles, more than <number_of_particles> " +
+                              std::to_string(s.schedule.numberOfParticles[std::size_t(dom % dps)]));
+    for (int d : s.fixedDomains) system->setDomainFixed(d, true);
+    system->setAllLocalPositions(pos);
+  }
+  return system;
+}
+
+ScheduleOptions scheduleOptionsOf(const OptimizeSettings& s) {
+  ScheduleOptions so = s.schedule;
+  so.initialAlignment = so.initialAlignment && s.transformFile.empty();  // given transforms are the alignment
+  return so;
+}
+
+std::vector<std::string> domainNames(const OptimizeSettings& s) {
+  std::vector<std::string> names;
+  for (const auto& in : s.inputs) names.push_back(subjectStem(in));
+  return names;
+}
+
+template <unsigned D>
+void markFixedLandmarks(ParticleSystem<D>& system, const OptimizeSettings& s) {
+  for (const auto& [dom, i] : s.fixedLandmarks) {
+    if (i < 0 || i >= system.numParticles(system.typeOf(dom)))
+      throw InvalidArgument("<fixed_landmarks>: domain " + std::to_string(dom) + " has no particle " + std::to_string(i));
+    system.setParticleFixed(dom, i, true);
+  }
+}
+
+int runDimension(const OptimizeSettings& s) {
+  if (s.inputs.empty()) throw InvalidArgument("no <inputs>");
+  const DomainType* type = findDomainType(s.domainType);
+  if (!type)
+    throw InvalidArgument("<domain_type> '" + s.domainType + "' is not a domain type (known: " + domainTypeNames() + ")");
+  const int dim = type->dimensionOf(s.inputs.front());
+  if (dim != 2 && dim != 3)
+    throw InvalidArgument(s.inputs.front() + ": " + std::to_string(dim) + "D input; domains must be 2D or 3D");
+  return dim;
+}
+
+template std::unique_ptr<ParticleSystem<2>> buildParticleSystem<2>(const OptimizeSettings&);
+template std::unique_ptr<ParticleSystem<3>> buildParticleSystem<3>(const OptimizeSettings&);
+template void markFixedLandmarks<2>(ParticleSystem<2>&, const OptimizeSettings&);
+template void markFixedLandmarks<3>(ParticleSystem<3>&, const OptimizeSettings&);
+
+}  // namespace pssm::detail

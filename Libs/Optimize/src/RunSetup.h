@@ -1,0 +1,33 @@
+#pragma once
+// The file layer's set-up of a particle system from OptimizeSettings (internal to Optimize;
+// shared by OptimizeRun.cxx and PermutationTest.cxx): domains from the input files through
+// DomainRegistry, their constraints, the prefix and Procrustes transforms, initial particles from
+// point files and fixed domains. The schedule is the caller's; fixed landmarks are marked after
+// it exists (it may place the first particles).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pssm/Optimize/OptimizeParameters.h"
+#include "pssm/Optimize/Schedule.h"
+
+namespace pssm::detail {
+
+template <unsigned D>
+std::unique_ptr<ParticleSystem<D>> buildParticleSystem(const OptimizeSettings& settings);
+
+/// The schedule's options for these settings (given transforms are the initial alignment).
+ScheduleOptions scheduleOptionsOf(const OptimizeSettings& settings);
+
+/// One name per domain for log messages: its input's stem.
+std::vector<std::string> domainNames(const OptimizeSettings& settings);
+
+/// Mark <fixed_landmarks>; InvalidArgument for a particle the domain does not have.
+template <unsigned D>
+void markFixedLandmarks(ParticleSystem<D>& system, const OptimizeSettings& settings);
+
+/// The dimension of the run's domains (2 or 3) from its first input; InvalidArgument for an
+/// unknown domain type or another dimension.
+int runDimension(const OptimizeSettings& settings);
+
+}  // namespace pssm::detail

@@ -4,6 +4,6 @@ file(GLOB PSSM_ANALYZE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 pssm_add_component(NAME Analyze
   SOURCES ${PSSM_ANALYZE_SOURCES}
   PUBLIC_DEPS ParticleSSM::Common ParticleSSM::IO ParticleSSM::Alignment ParticleSSM::Statistics
-  PRIVATE_DEPS ParticleSSM::MeshIO nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS ParticleSSM::MeshIO ParticleSSM::Optimize nlohmann_json::nlohmann_json)
 # VTK stays private: no VTK type appears in a public header of this component.
 pssm_link_vtk(pssmAnalyze)

@@ -415,3 +415,60 @@ TEST_F(AnalyzeCli, BadGroundTruthExitsTwoWithTheExactMessage) {
                        " matches particle file " + (dir_ / "p" / "ell_02_DT_local.particles").string()),
             std::string::npos) << r.err;
 }
+
+// The time-trend test on given particles: regression.json from <explanatory_variable>, the same
+// numbers from <covariates_file> + <explanatory_column>, and with repeated subject ids the
+// mixed-effects files; an unknown column is exit 2 naming the CSV's header line.
+TEST_F(AnalyzeCli, ExplanatoryVariableWritesRegressionJson) {
+  auto files = pssm::test::ellipsoidParticleFiles();
+  files.resize(9);
+  std::string values;
+  for (std::size_t i = 0; i < files.size(); ++i) values += std::to_string(double(i) * 0.5) + " ";
+  const std::string quick = "<permutations>199</permutations><particle_permutations>9</particle_permutations>\n"
+                            "<specificity_samples>20</specificity_samples>\n";
+  const ToolRun a = run(writeXml(files, quick + "<explanatory_variable>" + values + "</explanatory_variable>\n").string() +
+                        " --no-report --output-dir " + (dir_ / "ev").string());
+  ASSERT_EQ(a.code, 0) << a.err;
+  const auto j = nlohmann::json::parse(slurp(dir_ / "ev" / "regression.json"));
+  for (const char* key : {"r_squared", "f_statistic", "p_parametric", "p_permutation", "permutations", "modes",
+                          "p_value_definition"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j.at("permutations"), 199);
+  EXPECT_EQ(j.at("modes"), 2);
+  EXPECT_EQ(j.at("explanatory_variable"), "explanatory_variable");
+  const double r2 = j.at("r_squared").get<double>(), f = j.at("f_statistic").get<double>();
+  EXPECT_NEAR(f, r2 / ((1 - r2) / 7.0), 1e-9 * f);
+  EXPECT_DOUBLE_EQ(j.at("p_permutation").get<double>(), (j.at("permutations_exceeding").get<int>() + 1) / 200.0);
+  std::cout << "ellipsoids, t = 0.5 i: R^2 " << r2 << ", F " << f << ", p_parametric " << j.at("p_parametric")
+            << ", p_permutation " << j.at("p_permutation") << "\n";
+  EXPECT_FALSE(fs::exists(dir_ / "ev" / "mixed_effects.json"));
+
+  // the same t from a covariates column: the same test; ids repeated: + mixed effects
+  std::ofstream csv(dir_ / "visits.csv");
+  csv << "shape,subject,t\n";
+  for (std::size_t i = 0; i < files.size(); ++i)
+    csv << fs::path(files[i]).stem().string() << ",id" << i % 3 << "," << double(i) * 0.5 << "\n";
+  csv.close();
+  const ToolRun b = run(writeXml(files, quick + "<covariates_file>visits.csv</covariates_file><explanatory_column>t"
+                                               "</explanatory_column>\n")
+                            .string() +
+                        " --no-report --output-dir " + (dir_ / "cov").string());
+  ASSERT_EQ(b.code, 0) << b.err;
+  const auto k = nlohmann::json::parse(slurp(dir_ / "cov" / "regression.json"));
+  EXPECT_EQ(k.at("explanatory_variable"), "t");
+  EXPECT_EQ(k.at("r_squared"), j.at("r_squared"));
+  EXPECT_EQ(k.at("p_permutation"), j.at("p_permutation"));
+  const auto m = nlohmann::json::parse(slurp(dir_ / "cov" / "mixed_effects.json"));
+  EXPECT_EQ(m.at("subjects"), nlohmann::json::array({"id0", "id1", "id2"}));
+  EXPECT_GT(m.at("v_epsilon").get<double>(), 0.0);
+  std::cout << "mixed effects, 3 subjects x 3: v_epsilon " << m.at("v_epsilon") << "\n";
+  for (const char* f2 : {"slope", "intercept", "sloperand", "interceptrand"}) EXPECT_TRUE(fs::exists(dir_ / "cov" / f2));
+
+  const ToolRun c = run(writeXml(files, "<covariates_file>visits.csv</covariates_file><explanatory_column>age"
+                                        "</explanatory_column>\n")
+                            .string() +
+                        " --no-report --output-dir " + (dir_ / "bad").string());
+  EXPECT_EQ(c.code, 2) << c.err;
+  EXPECT_NE(c.err.find("visits.csv:1: no numeric column 'age' (numeric columns: t)"), std::string::npos) << c.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad" / "regression.json"));
+}

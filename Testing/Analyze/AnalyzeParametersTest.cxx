@@ -68,7 +68,7 @@ TEST(AnalyzeParameters, CovariatesCsvGivesGroupsAndNumbers) {
   const auto files = test::ellipsoidParticleFiles();
   std::string list;
   for (int i = 0; i < 3; ++i) list += files[std::size_t(i)] + "\n";
-  std::string csv = "subject,group,age\n";
+  std::string csv = "shape,group,age\n";
   for (int i = 0; i < 3; ++i) csv += fs::path(files[std::size_t(i)]).stem().string() + "," + (i ? "p" : "c") + "," +
                                      std::to_string(10 + i) + "\n";
   writeText(d / "cov.csv", "# comment line\n" + csv);
@@ -80,7 +80,7 @@ TEST(AnalyzeParameters, CovariatesCsvGivesGroupsAndNumbers) {
   EXPECT_EQ(s.covariates(2, 0), 12.0);
 
   // Errors name the CSV and its line.
-  writeText(d / "bad.csv", "subject,age\n" + fs::path(files[0]).stem().string() + ",ten\n");
+  writeText(d / "bad.csv", "shape,age\n" + fs::path(files[0]).stem().string() + ",ten\n");
   try {
     readCovariateCsv((d / "bad.csv").string());
     FAIL();
@@ -89,18 +89,79 @@ TEST(AnalyzeParameters, CovariatesCsvGivesGroupsAndNumbers) {
   }
   writeText(d / "ragged.csv", "a,b\n1\n");
   EXPECT_THROW(readCovariateCsv((d / "ragged.csv").string()), ParseError);
-  writeText(d / "wrong.csv", "subject,age\nsomeone,1\nx,2\ny,3\n");
+  writeText(d / "wrong.csv", "shape,age\nsomeone,1\nx,2\ny,3\n");
   const fs::path xml2 = writeText(d / "b.xml", "<point_files>" + list + "</point_files><covariates_file>wrong.csv"
                                                "</covariates_file>");
   try {
     analysisSettings(parseParameterFile(xml2.string(), analyzeParameterTable()));
     FAIL();
   } catch (const ParseError& e) {
-    EXPECT_NE(firstMessage(e).find("names subject 'someone'"), std::string::npos) << firstMessage(e);
+    EXPECT_NE(firstMessage(e).find("wrong.csv:2: row 1 names shape 'someone' but shape 1 is"), std::string::npos)
+        << firstMessage(e);
   }
   writeText(d / "short.csv", "age\n1\n2\n");
   const fs::path xml3 = writeText(d / "c.xml", "<point_files>" + list + "</point_files><covariates_file>short.csv"
                                                "</covariates_file>");
   EXPECT_THROW(analysisSettings(parseParameterFile(xml3.string(), analyzeParameterTable())), ParseError);
+  fs::remove_all(d);
+}
+
+// The explanatory variable of the time-trend test: <explanatory_column> of the covariates file
+// (with its subject column) or <explanatory_variable>; contradictions and ambiguity are errors.
+TEST(AnalyzeParameters, ExplanatoryColumnAndVariable) {
+  const fs::path d = tempDir();
+  const auto files = test::ellipsoidParticleFiles();
+  std::string list;
+  for (int i = 0; i < 4; ++i) list += files[std::size_t(i)] + "\n";
+  writeText(d / "visits.csv", "subject,group,age,weight\nann,a,1,60\nann,a,2,61\nbob,b,1.5,80\nbob,b,3,82\n");
+  const fs::path xml = writeText(d / "t.xml", "<point_files>" + list + "</point_files><covariates_file>visits.csv"
+                                              "</covariates_file><explanatory_column>age</explanatory_column>"
+                                              "<regression_modes>3</regression_modes>");
+  const AnalysisSettings s = analysisSettings(parseParameterFile(xml.string(), analyzeParameterTable()));
+  EXPECT_EQ(s.explanatory, (std::vector<double>{1, 2, 1.5, 3}));
+  EXPECT_EQ(s.explanatoryName, "age");
+  EXPECT_EQ(s.subjectIds, (std::vector<std::string>{"ann", "ann", "bob", "bob"}));
+  EXPECT_EQ(s.regressionModes, 3);
+  EXPECT_EQ(s.groupLabels, (std::vector<std::string>{"a", "a", "b", "b"}));
+
+  const fs::path ev = writeText(d / "v.xml", "<point_files>" + list + "</point_files>\n<explanatory_variable>0 1 2 3"
+                                             "</explanatory_variable>");
+  const AnalysisSettings v = analysisSettings(parseParameterFile(ev.string(), analyzeParameterTable()));
+  EXPECT_EQ(v.explanatory, (std::vector<double>{0, 1, 2, 3}));
+  EXPECT_EQ(v.explanatoryName, "explanatory_variable");
+  EXPECT_EQ(v.regressionModes, 2);
+
+  auto issuesOf = [&](const std::string& name, const std::string& text) {
+    const fs::path x = writeText(d / name, text);
+    try {
+      analysisSettings(parseParameterFile(x.string(), analyzeParameterTable()));
+    } catch (const ParseError& e) {
+      std::string all;
+      for (const auto& i : e.issues()) all += i.format() + "\n";
+      return all;
+    }
+    return std::string("(no error)");
+  };
+  std::string all = issuesOf("e1.xml", "<point_files>" + list + "</point_files>\n<explanatory_column>age"
+                                       "</explanatory_column>");
+  EXPECT_NE(all.find("e1.xml:6: <explanatory_column> is given but <covariates_file> is not"), std::string::npos) << all;
+  all = issuesOf("e2.xml", "<point_files>" + list + "</point_files>\n<explanatory_variable>0 1 2</explanatory_variable>");
+  EXPECT_NE(all.find("e2.xml:6: <explanatory_variable> has 3 values for 4 shapes in point_files"), std::string::npos)
+      << all;
+  all = issuesOf("e3.xml", "<point_files>" + list + "</point_files>\n<explanatory_variable>2 2 2 2</explanatory_variable>");
+  EXPECT_NE(all.find("e3.xml:6: <explanatory_variable> is constant (all 4 values are 2)"), std::string::npos) << all;
+  all = issuesOf("e4.xml", "<point_files>" + list + "</point_files>\n<covariates_file>visits.csv</covariates_file>\n"
+                           "<explanatory_column>age</explanatory_column>\n<explanatory_variable>0 1 2 3"
+                           "</explanatory_variable>");
+  EXPECT_NE(all.find("e4.xml:8: both <explanatory_variable> and <explanatory_column> are given"), std::string::npos)
+      << all;
+  all = issuesOf("e5.xml", "<point_files>" + list + "</point_files>\n<covariates_file>visits.csv</covariates_file>\n"
+                           "<explanatory_column>height</explanatory_column>");
+  EXPECT_NE(all.find("visits.csv:1: no numeric column 'height' (numeric columns: age, weight)"), std::string::npos)
+      << all;
+  writeText(d / "contra.csv", "subject,group,age\nann,a,1\nann,b,2\nbob,b,1\nbob,b,3\n");
+  all = issuesOf("e6.xml", "<point_files>" + list + "</point_files>\n<covariates_file>contra.csv</covariates_file>");
+  EXPECT_NE(all.find("contra.csv:3: subject 'ann' is in group 'b' here but in group 'a' on line 2"), std::string::npos)
+      << all;
   fs::remove_all(d);
 }

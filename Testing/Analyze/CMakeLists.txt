@@ -3,7 +3,8 @@ if(NOT TARGET pssmAnalyze)
 endif()
 pssm_add_gtest(NAME AnalyzeTests
   SOURCES EvaluationTest.cxx GroupStatisticsTest.cxx AnalyzeParametersTest.cxx CorrespondenceErrorTest.cxx
-  LIBS ParticleSSM::Analyze
+          TimeTrendTest.cxx
+  LIBS ParticleSSM::Analyze ParticleSSM::Optimize nlohmann_json::nlohmann_json
   LABEL unit)
 pssm_add_gtest(NAME AnalyzeCliTests
   SOURCES AnalyzeCliTest.cxx

@@ -10,6 +10,7 @@
 
 #include "ReportTestData.h"
 #include "pssm/Analyze/Report.h"
+#include "pssm/Analyze/TimeTrend.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/IO/MeshIO.h"
 
@@ -123,4 +124,61 @@ TEST(Report, SeveralComparisonsEachGetARowAndPictures) {
   EXPECT_TRUE(fs::is_regular_file(dir / "meshes" / "group_third_group_mean.vtk"));
   const TriangleMesh mean = readMesh((dir / "meshes" / "mean.vtk").string());
   EXPECT_TRUE(mean.pointData.count("control_vs_third_group_pvalue_fdr"));
+}
+
+// The time-trend section: the test's table, the mode-1 score plot with one point per shape and
+// the fitted line, and the predicted shapes (regression line; with repeated subjects the
+// population trend and each subject's own trend) as pictures that differ along t.
+TEST(Report, TimeTrendSectionShowsTheTestThePlotAndThePredictedShapes) {
+  for (const bool mixed : {false, true}) {
+    const fs::path dir = freshDir(mixed ? "report-trend-mixed" : "report-trend");
+    AnalysisResults r = reporttest::syntheticEllipsoidResults(12, 200, false);
+    r.outputDir = dir.string();
+    AnalysisSettings s;
+    s.groups.permutations = 99;
+    for (int i = 0; i < 12; ++i) {
+      // t follows the first mode's score with a deterministic perturbation
+      s.explanatory.push_back(r.scores(i, 0) + 0.3 * std::sin(1.7 * i));
+      if (mixed) s.subjectIds.push_back("p" + std::to_string(i % 4));
+    }
+    s.explanatoryName = "age";
+    computeTimeTrend(r, s);
+    ASSERT_TRUE(r.timeTrend.available);
+    ASSERT_EQ(bool(r.timeTrend.mixedEffects), mixed);
+    writeReport(r, dir.string(), ReportOptions());
+    const std::string html = slurp(dir / "report.html");
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.Parse(html.c_str()), tinyxml2::XML_SUCCESS) << doc.ErrorStr();
+    EXPECT_NE(html.find("<h2 id=\"trend\">Time trend: age</h2>"), std::string::npos);
+    EXPECT_NE(html.find("<a href=\"#trend\">"), std::string::npos);
+    EXPECT_NE(html.find(mixed ? "Population trend (fixed effects" : "<h3>Regression line</h3>"), std::string::npos);
+    if (mixed) {
+      EXPECT_NE(html.find("<h3>Subject p3: its own trend</h3>"), std::string::npos);
+    }
+    std::vector<std::string> imgs;
+    collect(doc.RootElement(), "img", "src", imgs);
+    std::vector<std::string> trendPngs;
+    for (const auto& i : imgs)
+      if (i.find("report_files/trend_") == 0 && i.size() > 4 && i.substr(i.size() - 4) == ".png") trendPngs.push_back(i);
+    // line: 3 shapes x 2 views; mixed: + 4 subjects x 2 ends x 1 view
+    EXPECT_EQ(trendPngs.size(), mixed ? 14u : 6u);
+    for (const auto& p : trendPngs) {
+      ASSERT_TRUE(fs::is_regular_file(dir / p)) << p;
+      EXPECT_GT(fs::file_size(dir / p), 2000u) << p;
+    }
+    // the smallest and the largest t give different pictures
+    EXPECT_NE(slurp(dir / "report_files/trend_0_front.png"), slurp(dir / "report_files/trend_2_front.png"));
+    tinyxml2::XMLDocument svg;
+    ASSERT_EQ(svg.LoadFile((dir / "report_files/trend_mode1_score.svg").string().c_str()), tinyxml2::XML_SUCCESS);
+    std::vector<std::string> points;
+    std::function<void(const tinyxml2::XMLElement*)> walk = [&](const tinyxml2::XMLElement* e) {
+      for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        if (std::string(c->Name()) == "circle" && c->Attribute("class") && std::string(c->Attribute("class")) == "point")
+          points.push_back("p");
+        walk(c);
+      }
+    };
+    walk(svg.RootElement());
+    EXPECT_EQ(points.size(), 12u);
+  }
 }

@@ -193,3 +193,134 @@ TEST(TimeModelRun, ExplanatoryCountMismatchExitsWith2NamingTheTag) {
             std::string::npos)
       << readFileBytes(dir + "/err2.txt");
 }
+
+namespace {
+
+/// The XML of xmlFor with the explanatory variable from a covariates file instead.
+std::string covariatesXml(const std::vector<std::string>& inputs, const std::string& csv, const std::string& extra) {
+  std::string s = "<?xml version=\"1.0\" ?>\n<inputs>\n";
+  for (const auto& f : inputs) s += fs::path(f).filename().string() + "\n";
+  return s + "</inputs>\n<covariates_file>" + csv + "</covariates_file>\n<explanatory_column>age</explanatory_column>\n"
+             "<output_dir>out</output_dir>\n" + extra;
+}
+
+std::vector<std::string> runOutputs(const std::string& out, int shapes) {
+  std::vector<std::string> bytes;
+  for (int i = 0; i < shapes; ++i)
+    for (const char* kind : {"_world.particles", "_local.particles"})
+      bytes.push_back(readFileBytes(out + "/sph" + std::to_string(i) + kind));
+  for (const char* f : {"slope", "intercept", "transform"}) bytes.push_back(readFileBytes(out + "/" + f));
+  return bytes;
+}
+
+struct ToolResult {
+  int code = -1;
+  std::string err;
+};
+
+ToolResult runOptimizeTool(const std::string& dir, const std::string& xml) {
+  std::ofstream(dir + "/p.xml") << xml;
+  const std::string cmd = std::string(PSSM_TOOL_DIR) + "/pssm-optimize --quiet " + dir + "/p.xml 2> " + dir + "/err.txt";
+  const int rc = std::system(cmd.c_str());
+  ToolResult r;
+  if (WIFEXITED(rc)) r.code = WEXITSTATUS(rc);
+  r.err = readFileBytes(dir + "/err.txt");
+  return r;
+}
+
+}  // namespace
+
+// <covariates_file> + <explanatory_column> is the same run as <explanatory_variable> (regression)
+// and as <explanatory_variable> + <timepts_per_subject> (a subject column with ids repeated in
+// individual-major blocks): byte-identical particles, transforms, slope and intercept.
+TEST(TimeModelRun, CovariatesFileGivesTheSameRunAsExplanatoryVariable) {
+  const std::string dir = freshDirectory("tm-covariates");
+  const auto inputs = makeGrowingSpheres(dir, 6, 32, 1.0);
+  {
+    std::string csv = "# the explanatory variable of each sphere\nshape,subject,age,weight\n";
+    for (int i = 0; i < 6; ++i) csv += "sph" + std::to_string(i) + ",p" + std::to_string(i) + "," + std::to_string(i) + ",70\n";
+    std::ofstream(dir + "/cov.csv") << csv;
+    const RunSummary a = runXml(dir, xmlFor(inputs, kRun));
+    EXPECT_EQ(a.phases.back().name, "optimize_regression");
+    const auto ref = runOutputs(dir + "/out", 6);
+    fs::remove_all(dir + "/out");
+    const RunSummary b = runXml(dir, covariatesXml(inputs, "cov.csv", kRun));
+    EXPECT_EQ(b.phases.back().name, "optimize_regression");  // every subject id once: regression
+    const auto got = runOutputs(dir + "/out", 6);
+    ASSERT_EQ(ref.size(), got.size());
+    for (std::size_t i = 0; i < ref.size(); ++i) EXPECT_TRUE(ref[i] == got[i]) << "regression output " << i;
+  }
+  {
+    fs::remove_all(dir + "/out");
+    std::string csv = "subject,age\n";
+    for (int i = 0; i < 6; ++i) csv += "id" + std::to_string(i / 2) + "," + std::to_string(i) + "\n";
+    std::ofstream(dir + "/visits.csv") << csv;
+    const RunSummary a = runXml(dir, xmlFor(inputs, kRun + "<timepts_per_subject>2</timepts_per_subject>\n"));
+    EXPECT_EQ(a.phases.back().name, "optimize_mixed_effects");
+    auto ref = runOutputs(dir + "/out", 6);
+    ref.push_back(readFileBytes(dir + "/out/sloperand"));
+    fs::remove_all(dir + "/out");
+    const RunSummary b = runXml(dir, covariatesXml(inputs, "visits.csv", kRun));
+    EXPECT_EQ(b.phases.back().name, "optimize_mixed_effects");
+    auto got = runOutputs(dir + "/out", 6);
+    got.push_back(readFileBytes(dir + "/out/sloperand"));
+    for (std::size_t i = 0; i < ref.size(); ++i) EXPECT_TRUE(ref[i] == got[i]) << "mixed-effects output " << i;
+    const auto j = nlohmann::json::parse(readFileBytes(dir + "/out/mixed_effects.json"));
+    EXPECT_EQ(j.at("subjects"), nlohmann::json::array({"id0", "id1", "id2"}));
+  }
+}
+
+// Unequal visits (2, 3 and 4 per individual, interleaved): mixed effects, one random effect
+// per individual, in order of first appearance.
+TEST(TimeModelRun, CovariatesFileWithUnequalVisitsRunsMixedEffects) {
+  const std::string dir = freshDirectory("tm-covariates-unequal");
+  const auto inputs = makeGrowingSpheres(dir, 9, 32, 1.0);
+  const std::vector<std::string> ids = {"ann", "bob", "cy", "bob", "cy", "ann", "cy", "bob", "cy"};
+  std::string csv = "subject,group,age\n";
+  for (int i = 0; i < 9; ++i) csv += ids[std::size_t(i)] + ",g," + std::to_string(i) + "\n";
+  std::ofstream(dir + "/cov.csv") << csv;
+  const RunSummary sum = runXml(dir, covariatesXml(inputs, "cov.csv", kRun));
+  EXPECT_EQ(sum.phases.back().name, "optimize_mixed_effects");
+  const auto j = nlohmann::json::parse(readFileBytes(dir + "/out/mixed_effects.json"));
+  EXPECT_EQ(j.at("subjects"), nlohmann::json::array({"ann", "bob", "cy"}));
+  EXPECT_EQ(j.at("subject_of_shape").at(7), "bob");
+  EXPECT_EQ(j.at("random_effects").size(), 3u);
+  EXPECT_EQ(readParticles(dir + "/out/sloperand", 9).rows(), 32);
+  double mean = 0;
+  const PointMatrix slope = readParticles(dir + "/out/slope");
+  for (Eigen::Index p = 0; p < slope.rows(); ++p) mean += slope.row(p).norm() / double(slope.rows());
+  std::cout << "unequal visits: mean |fixed slope| " << mean << " (b = " << kB << ")\n";
+  EXPECT_NEAR(mean, kB, 0.05 * kB);
+}
+
+// Bad covariates input: exit 2 before any work, naming the file and line (or the tag), nothing written.
+TEST(TimeModelRun, CovariatesFileBadInputExitsWith2NamingFileAndLine) {
+  const std::string dir = freshDirectory("tm-covariates-bad");
+  const auto inputs = makeGrowingSpheres(dir, 3, 32, 1.0);
+  auto expectError = [&](const std::string& csv, const std::string& xml, const std::string& needle) {
+    std::ofstream(dir + "/c.csv") << csv;
+    const ToolResult r = runOptimizeTool(dir, xml);
+    EXPECT_EQ(r.code, 2) << needle << "\n" << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/out"));
+  };
+  const std::string xml = covariatesXml(inputs, "c.csv", kRun);
+  const std::string csvPath = dir + "/c.csv";
+  expectError("age\n0\n1\n", xml, csvPath + ":3: 2 data rows for 3 shapes");
+  expectError("age\n1\n1\n1\n", xml, csvPath + ":1: column 'age' is constant (all 3 values are 1)");
+  expectError("age\n0\nnan\n2\n", xml, csvPath + ":3: 'nan' is not a finite number (column age)");
+  expectError("years,weight\n0,1\n1,2\n2,3\n", xml, csvPath + ":1: no numeric column 'age' (numeric columns: years, weight)");
+  expectError("subject,group,age\na,x,0\na,y,1\nb,x,2\n", xml,
+              csvPath + ":3: subject 'a' is in group 'y' here but in group 'x' on line 2 (contradicting rows)");
+  expectError("shape,age\nsph0,0\nsph0,1\nsph2,2\n", xml, csvPath + ":3: shape 'sph0' is listed twice (also on line 2)");
+  expectError("shape,age\nsph0,0\nsph2,1\nsph1,2\n", xml, csvPath + ":3: row 2 names shape 'sph2' but shape 2 is");
+  std::string noFile = xmlFor(inputs, kRun + "<explanatory_column>age</explanatory_column>\n");
+  expectError("age\n0\n1\n2\n", noFile, "<explanatory_column> is given but <covariates_file> is not");
+  std::string both = xmlFor(inputs, kRun + "<covariates_file>c.csv</covariates_file><explanatory_column>age"
+                                           "</explanatory_column>\n");
+  expectError("age\n0\n1\n2\n", both, "both <explanatory_variable> and <covariates_file> give the explanatory variable");
+  expectError("age\n0\n1\n2\n", covariatesXml(inputs, "c.csv", kRun + "<timepts_per_subject>1</timepts_per_subject>"),
+              "<timepts_per_subject> with <covariates_file>");
+  expectError("age\n0\n1\n2\n", covariatesXml(inputs, "c.csv", kRun + "<shape_model>mixed_effects</shape_model>"),
+              csvPath + ":1: <shape_model> mixed_effects needs a `subject` column");
+}

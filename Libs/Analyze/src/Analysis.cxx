@@ -6,6 +6,7 @@
 
 #include "pssm/Analyze/CorrespondenceError.h"
 #include "pssm/Analyze/Reconstruction.h"
+#include "pssm/Analyze/TimeTrend.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Logger.h"
 #include "pssm/IO/ParticleFile.h"
@@ -100,6 +101,10 @@ AnalysisResults runAnalysis(const AnalysisSettings& s) {
     r.covariateNames = s.covariateNames;
     r.covariates = s.covariates;
   }
+  if (!s.explanatory.empty() && s.explanatory.size() != N)
+    throw InvalidArgument(where + ": " + std::to_string(s.explanatory.size()) + " values of " +
+                          (s.explanatoryName.empty() ? std::string("the explanatory variable") : s.explanatoryName) +
+                          " for " + std::to_string(N) + " shapes (one per shape, in point_files order)");
   analyzeCohort(r, s);
   return r;
 }
@@ -160,6 +165,7 @@ void analyzeCohort(AnalysisResults& r, const AnalysisSettings& s) {
     cr.permutations = reg.permutations;
     r.regressions.push_back(std::move(cr));
   }
+  computeTimeTrend(r, s);
 }
 
 }  // namespace pssm

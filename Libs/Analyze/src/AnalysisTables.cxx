@@ -11,6 +11,7 @@
 
 #include "pssm/Analyze/Analysis.h"
 #include "pssm/Analyze/CorrespondenceError.h"
+#include "pssm/Analyze/TimeTrend.h"
 #include "pssm/Common/AtomicFile.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/IO/ParticleFile.h"
@@ -375,6 +376,8 @@ std::vector<std::string> writeAnalysisTables(const AnalysisResults& r, const Ana
       g.shape("regression_" + safeName(c.covariate) + "_intercept", c.intercept);
     }
   }
+  const auto trend = writeTimeTrendFiles(r);
+  files.insert(files.end(), trend.begin(), trend.end());
   const auto ce = writeCorrespondenceErrorTables(r.correspondenceError, r.outputDir);
   files.insert(files.end(), ce.begin(), ce.end());
   g.text("analysis.json", summaryJson(r));

@@ -1,9 +1,7 @@
 #include "pssm/Analyze/AnalyzeParameters.h"
 
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <algorithm>
+#include <string>
 
 #include "pssm/Common/Exceptions.h"
 
@@ -11,19 +9,6 @@ namespace pssm {
 namespace {
 
 using PT = ParamType;
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::stringstream ss(line);
-  while (std::getline(ss, field, ',')) {
-    const auto b = field.find_first_not_of(" \t\r");
-    const auto e = field.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? "" : field.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
 
 ParameterTable makeTable() {
   ParameterTable t("analyze",
@@ -39,9 +24,29 @@ ParameterTable makeTable() {
                  "One group label per shape (any tokens, e.g. 1 2 or control patient). Not given: no group tests "
                  "(unless the covariates file has a group column).");
   t.addNoDefault("covariates_file", PT::Path,
-                 "CSV with a header row and one row per shape in point_files order: optional `subject` column "
-                 "(checked against the shapes), optional `group` column, other columns numeric covariates (e.g. age).")
+                 "CSV with a header row and one row per shape in point_files order (docs/conventions.md): optional "
+                 "`shape` column (checked against the shapes), optional `subject` column (the individual: an id "
+                 "repeated over visits), optional `group` column, other columns numeric covariates (e.g. age).")
       .input();
+  t.addNoDefault("explanatory_variable", PT::DoubleList,
+                 "One explanatory value (age, time) per shape, in point_files order, as pssm-optimize's tag: "
+                 "regression of the leading regression_modes PCA scores on it with a permutation test "
+                 "(regression.json); with a covariates_file whose subject column repeats an id, also the linear "
+                 "mixed-effects fit (mixed_effects.json).");
+  t.addNoDefault("explanatory_column", PT::String,
+                 "Name of a numeric column of covariates_file used as the explanatory variable (instead of "
+                 "explanatory_variable); its subject column, when an id repeats, adds the mixed-effects fit.");
+  t.add("regression_modes", PT::Int, "2",
+        "Leading PCA modes whose scores the explanatory-variable regression test uses (dissertation ch. 3 uses 2).")
+      .range(1, 100000);
+  t.add("mixed_effects_iterations", PT::Int, "10000",
+        "Most EM iterations per coordinate of the mixed-effects fit (50 with tolerance 0 is the reference's and "
+        "pssm-optimize's fixed count).")
+      .range(1, 100000000);
+  t.add("mixed_effects_tolerance", PT::Double, "1e-10",
+        "The mixed-effects EM stops once an iteration changes sigma^2 by at most this relative amount and every "
+        "D entry by at most this times sqrt(D_kk D_ll); 0 = always mixed_effects_iterations.")
+      .atLeast(0);
   t.addNoDefault("mesh_files", PT::PathList,
                  "Optional surface per shape and domain (same order as point_files), used as reconstruction template; "
                  "an empty list is the same as none.")
@@ -73,7 +78,9 @@ ParameterTable makeTable() {
   t.add("random_seed", PT::Int, "1",
         "Seed of the permutations, parallel analysis and standard specificity samples (std::mt19937_64).")
       .atLeast(0);
-  t.add("permutations", PT::Int, "1000", "Label permutations of the global Hotelling T^2 test.").range(1, 10000000);
+  t.add("permutations", PT::Int, "1000",
+        "Label permutations of the global Hotelling T^2 test, and permutations of the explanatory variable in its "
+        "regression test.").range(1, 10000000);
   t.add("particle_permutations", PT::Int, "1000", "Label permutations of the per-particle T^2 tests.")
       .range(1, 10000000);
   t.add("parallel_analysis_permutations", PT::Int, "100", "Permuted data sets of parallel analysis.")
@@ -127,6 +134,22 @@ ParameterTable makeTable() {
         issues.push_back(p.issue(key, tag + " lists " + std::to_string(v.size()) + " files for " +
                                           std::to_string(shapes) + " shapes in point_files (one per shape, same order)"));
     }
+    if (p.given("explanatory_column") && !p.given("covariates_file"))
+      issues.push_back(p.issue("explanatory_column", "<explanatory_column> is given but <covariates_file> is not"));
+    if (p.given("explanatory_column") && p.given("explanatory_variable"))
+      issues.push_back(p.issue("explanatory_variable",
+                               "both <explanatory_variable> and <explanatory_column> are given: use one"));
+    if (p.given("explanatory_variable")) {
+      const auto v = p.getDoubleList("explanatory_variable");
+      if (v.size() != shapes)
+        issues.push_back(p.issue("explanatory_variable", "<explanatory_variable> has " + std::to_string(v.size()) +
+                                                             " values for " + std::to_string(shapes) +
+                                                             " shapes in point_files (one per shape)"));
+      else if (!v.empty() && *std::max_element(v.begin(), v.end()) == *std::min_element(v.begin(), v.end()))
+        issues.push_back(p.issue("explanatory_variable", "<explanatory_variable> is constant (all " +
+                                                             std::to_string(v.size()) + " values are " +
+                                                             formatDouble(v.front()) + ")"));
+    }
     const std::string e = p.getString("evaluation");
     if (e != "standard" && e != "reference")
       issues.push_back(p.issue("evaluation", "must be 'standard' or 'reference', got '" + e + "'"));
@@ -134,69 +157,11 @@ ParameterTable makeTable() {
   return t;
 }
 
-std::string stemOf(const std::string& path) { return std::filesystem::path(path).stem().string(); }
-
 }  // namespace
 
 const ParameterTable& analyzeParameterTable() {
   static const ParameterTable table = makeTable();
   return table;
-}
-
-CovariateTable readCovariateCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw IOError("cannot read covariates file " + path);
-  CovariateTable t;
-  std::vector<std::string> header;
-  int subjectCol = -1, groupCol = -1;
-  std::vector<int> numericCols;
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
-    const auto fields = splitCsvLine(line);
-    if (header.empty()) {
-      header = fields;
-      for (std::size_t c = 0; c < header.size(); ++c) {
-        if (header[c].empty()) throw ParseError(path, lineNo, "", "empty column name in the header");
-        if (header[c] == "subject")
-          subjectCol = int(c);
-        else if (header[c] == "group")
-          groupCol = int(c);
-        else {
-          numericCols.push_back(int(c));
-          t.names.push_back(header[c]);
-        }
-      }
-      continue;
-    }
-    if (fields.size() != header.size())
-      throw ParseError(path, lineNo, "", std::to_string(fields.size()) + " fields, the header has " +
-                                             std::to_string(header.size()));
-    if (subjectCol >= 0) t.subjects.push_back(fields[std::size_t(subjectCol)]);
-    if (groupCol >= 0) {
-      if (fields[std::size_t(groupCol)].empty()) throw ParseError(path, lineNo, "group", "empty group label");
-      t.groups.push_back(fields[std::size_t(groupCol)]);
-    }
-    std::vector<double> values;
-    for (int c : numericCols) {
-      double v = 0;
-      if (!parseDoubleStrict(fields[std::size_t(c)], v) || !std::isfinite(v))
-        throw ParseError(path, lineNo, header[std::size_t(c)],
-                         "'" + fields[std::size_t(c)] + "' is not a finite number (column " + header[std::size_t(c)] +
-                             ")");
-      values.push_back(v);
-    }
-    rows.push_back(std::move(values));
-  }
-  if (header.empty()) throw ParseError(path, 0, "", "empty covariates file (no header row)");
-  t.values.resize(Eigen::Index(rows.size()), Eigen::Index(numericCols.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r)
-    for (std::size_t c = 0; c < numericCols.size(); ++c) t.values(Eigen::Index(r), Eigen::Index(c)) = rows[r][c];
-  return t;
 }
 
 AnalysisSettings analysisSettings(const Parameters& p) {
@@ -208,18 +173,16 @@ AnalysisSettings analysisSettings(const Parameters& p) {
   if (p.given("group_ids")) s.groupLabels = p.getStringList("group_ids");
   if (p.given("covariates_file")) {
     const std::string csv = p.getPath("covariates_file");
-    CovariateTable t = readCovariateCsv(csv);
-    if (std::size_t(t.values.rows()) != shapes)
-      throw ParseError(csv, 0, "", std::to_string(t.values.rows()) + " data rows for " + std::to_string(shapes) +
-                                       " shapes in point_files (one row per shape, in point_files order)");
-    for (std::size_t i = 0; i < t.subjects.size(); ++i) {
-      const std::string& listed = s.pointFiles[i * std::size_t(s.domainsPerShape)];
-      const std::string& name = t.subjects[i];
-      if (name != stemOf(listed) && name != std::filesystem::path(listed).filename().string() && name != listed)
-        throw ParseError(csv, 0, "subject",
-                         "row " + std::to_string(i + 1) + " names subject '" + name + "' but shape " +
-                             std::to_string(i + 1) + " of point_files is " + listed);
+    const CovariateTable t = readCovariateCsv(csv);
+    std::vector<std::string> first;
+    for (std::size_t i = 0; i < shapes; ++i) first.push_back(s.pointFiles[i * std::size_t(s.domainsPerShape)]);
+    checkCovariateRows(t, first);
+    if (p.given("explanatory_column")) {
+      const ExplanatoryColumn e = explanatoryColumn(t, p.getString("explanatory_column"));
+      s.explanatoryName = p.getString("explanatory_column");
+      s.explanatory = e.values;
     }
+    s.subjectIds = t.subjects;
     if (!t.groups.empty()) {
       if (!s.groupLabels.empty())
         throw ParseError({p.issue("group_ids", "groups are given twice: in group_ids and in the group column of " + csv)});
@@ -228,6 +191,13 @@ AnalysisSettings analysisSettings(const Parameters& p) {
     s.covariateNames = t.names;
     s.covariates = t.values;
   }
+  if (p.given("explanatory_variable")) {
+    s.explanatoryName = "explanatory_variable";
+    s.explanatory = p.getDoubleList("explanatory_variable");
+  }
+  s.regressionModes = p.getInt("regression_modes");
+  s.mixedEffectsIterations = p.getInt("mixed_effects_iterations");
+  s.mixedEffectsTolerance = p.getDouble("mixed_effects_tolerance");
   if (p.given("mesh_files")) s.meshFiles = p.getPathList("mesh_files");
   if (p.given("template_mesh")) s.templateMesh = p.getPath("template_mesh");
   if (p.given("ground_truth_files")) s.groundTruthFiles = p.getPathList("ground_truth_files");

@@ -11,6 +11,8 @@
 
 #include "pssm/Analyze/ReconstructionNames.h"
 #include "pssm/Analyze/ReconstructionWarp.h"
+#include "pssm/Analyze/TimeTrend.h"
+#include "pssm/IO/Parameters.h"
 #include <Eigen/Geometry>
 
 #include "pssm/Common/Exceptions.h"
@@ -438,6 +440,39 @@ ReconstructedSurfaces reconstructSurfaces(const AnalysisResults& r, const Recons
       out.mean.pointData[p + "_pvalue_fdr"] = interpolateParticleValues(meanPoints, c.particlePValuesFdr, out.mean.V);
     if (c.particleT2.size() == r.particles)
       out.mean.pointData[p + "_t2"] = interpolateParticleValues(meanPoints, c.particleT2, out.mean.V);
+  }
+  // Time trend: the line / population trend at min, mean, max t; each subject's trend over its own t range.
+  const TimeTrendResult& tt = r.timeTrend;
+  if (tt.available) {
+    auto trendSurface = [&](const std::string& label, int subject, double t) {
+      TrendSurface ts;
+      ts.label = label;
+      ts.subject = subject;
+      ts.t = t;
+      ts.mesh = rec.shape(trendShape(r, t, subject));
+      const PointMatrix d = ts.mesh.V - out.mean.V;
+      ts.mesh.pointData["displacement"] = d;
+      ts.mesh.pointData["normal_displacement"] = normalComponent(d);
+      out.trend.push_back(std::move(ts));
+    };
+    const double lo = tt.t.minCoeff(), hi = tt.t.maxCoeff(), mid = tt.t.mean();
+    trendSurface(tt.variable + " = " + formatDouble(lo) + " (smallest)", -1, lo);
+    trendSurface(tt.variable + " = " + formatDouble(mid) + " (mean)", -1, mid);
+    trendSurface(tt.variable + " = " + formatDouble(hi) + " (largest)", -1, hi);
+    if (tt.mixedEffects) {
+      const int m = std::min(int(tt.subjects.size()), std::max(0, opt.maxTrendSubjects));
+      for (int i = 0; i < m; ++i) {
+        double a = INFINITY, b = -INFINITY;
+        for (std::size_t n = 0; n < tt.subjectOfShape.size(); ++n)
+          if (tt.subjectOfShape[n] == i) {
+            a = std::min(a, tt.t(Eigen::Index(n)));
+            b = std::max(b, tt.t(Eigen::Index(n)));
+          }
+        const std::string who = "subject " + tt.subjects[std::size_t(i)] + ", " + tt.variable + " = ";
+        trendSurface(who + formatDouble(a), i, a);
+        if (b > a) trendSurface(who + formatDouble(b), i, b);
+      }
+    }
   }
   for (const auto& [name, values] : out.mean.pointData)
     if (!values.allFinite()) throw NumericalError("reconstruction: non-finite values in array " + name);

@@ -188,6 +188,40 @@ void correspondenceSection(std::ostream& h, const AnalysisResults& r, const Figu
   figureBlock(h, f.correspondence);
 }
 
+void trendSection(std::ostream& h, const AnalysisResults& r, const Figures& f, const ReconstructedSurfaces& s) {
+  const TimeTrendResult& tt = r.timeTrend;
+  if (!tt.available) return;
+  h << "<h2 id=\"trend\">Time trend: " << xmlEscape(tt.variable) << "</h2>\n<p class=\"note\">Regression of the scores "
+       "on the leading "
+    << tt.modes << " PCA modes on " << xmlEscape(tt.variable)
+    << " (dissertation ch. 3, eq. 6-7; regression.json). p (permutation) = (B+1)/(P+1), B the permutations of "
+    << xmlEscape(tt.variable) << " whose F is at least the observed one.</p>\n<table>\n";
+  auto row = [&](const std::string& k, const std::string& v) {
+    h << "<tr><th class=\"l\">" << xmlEscape(k) << "</th><td>" << xmlEscape(v) << "</td></tr>\n";
+  };
+  row("shapes", std::to_string(tt.t.size()));
+  row(tt.variable + " range", g4(tt.t.minCoeff()) + " to " + g4(tt.t.maxCoeff()));
+  row("modes used", std::to_string(tt.modes) + " (of " + std::to_string(tt.modesRequested) + " requested)");
+  row("R²", g4(tt.rSquared));
+  row("F (1, " + std::to_string(tt.t.size() - 2) + ")", g4(tt.fStatistic));
+  row("p (parametric F)", pvalue(tt.pParametric));
+  row("p (permutation)", pvalue(tt.pPermutation));
+  row("permutations (exceeding)", std::to_string(tt.permutations) + " (" + std::to_string(tt.exceed) + ")");
+  row("permuted F range", g4(tt.nullMin) + " to " + g4(tt.nullMax));
+  if (tt.mixedEffects)
+    row("mixed effects", std::to_string(tt.subjects.size()) + " subjects (mixed_effects.json)");
+  h << "</table>\n";
+  figureBlock(h, f.trendPlot);
+  if (f.trend.empty())
+    h << "<p class=\"note\">No trend pictures: " << xmlEscape(s.available ? "no surfaces" : s.note) << "</p>\n";
+  else
+    h << "<p class=\"note\">Shapes predicted by the fitted "
+      << (tt.mixedEffects ? "mixed-effects model (population trend, then each subject over its own range of "
+                          : "regression line (at the smallest, mean and largest ")
+      << xmlEscape(tt.variable) << "), coloured by their displacement from the mean shape.</p>\n";
+  pictureRows(h, f.trend);
+}
+
 void outputsList(std::ostream& h, const std::string& outputDir, const ReportOptions& o) {
   h << "<h2 id=\"outputs\">Output files</h2>\n";
   std::vector<std::pair<std::string, std::uintmax_t>> files;
@@ -240,6 +274,7 @@ void writeReport(const AnalysisResults& r, const std::string& outputDir, const R
     << "</title>\n<style>\n" << kStyle << "</style>\n</head>\n<body>\n<h1>" << xmlEscape(o.title) << "</h1>\n"
     << "<nav><a href=\"#summary\">Summary</a><a href=\"#variance\">Variance</a><a href=\"#shapes\">Shapes</a>"
        "<a href=\"#evaluation\">Evaluation</a><a href=\"#groups\">Groups</a>"
+    << (r.timeTrend.available ? "<a href=\"#trend\">Time trend</a>" : "")
     << (r.correspondenceError.available ? "<a href=\"#correspondence\">Correspondence</a>" : "")
     << "<a href=\"#outputs\">Files</a></nav>\n";
   summary(h, r, surfaces);
@@ -260,6 +295,7 @@ void writeReport(const AnalysisResults& r, const std::string& outputDir, const R
     figureBlock(h, figs);
   }
   groupTable(h, r, f);
+  trendSection(h, r, f, surfaces);
   correspondenceSection(h, r, f);
   outputsList(h, outputDir, o);
   h << "<p class=\"note\">Written by ParticleSSM pssm-analyze.</p>\n</body>\n</html>\n";

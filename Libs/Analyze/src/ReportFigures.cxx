@@ -146,9 +146,34 @@ void correspondencePlots(const CorrespondenceErrorResult& c, const std::string& 
   }
 }
 
+void trendPlot(const TimeTrendResult& tt, const std::string& outputDir, const ReportOptions& o, Figures& f) {
+  if (!tt.available || tt.scores.cols() < 1) return;
+  PlotSpec s;
+  s.title = "Mode 1 score against " + tt.variable;
+  s.xLabel = tt.variable;
+  s.yLabel = "mode 1 score";
+  PlotSeries points;
+  points.label = "shapes";
+  points.line = false;
+  points.x = toStd(tt.t);
+  points.y = toStd(tt.scores.col(0));
+  const double lo = tt.t.minCoeff(), hi = tt.t.maxCoeff();
+  PlotSeries line;
+  line.label = "least-squares line";
+  line.x = {lo, hi};
+  line.y = {tt.scoreIntercept(0) + tt.scoreSlope(0) * lo, tt.scoreIntercept(0) + tt.scoreSlope(0) * hi};
+  line.colour = paletteColour(1);
+  line.markers = false;
+  s.series = {points, line};
+  f.trendPlot.push_back(plot(outputDir, o, "trend_mode1_score", s,
+                             "Score on the first PCA mode of each shape against " + tt.variable +
+                                 ", with its least-squares line"));
+}
+
 }  // namespace
 
 void makePlots(const AnalysisResults& r, const std::string& outputDir, const ReportOptions& o, Figures& f) {
+  trendPlot(r.timeTrend, outputDir, o, f);
   const Eigen::Index K = r.eigenvalues.size();
   if (K > 0) {
     PlotSpec s;
@@ -241,6 +266,7 @@ void makePictures(const AnalysisResults& r, const ReconstructedSurfaces& s, cons
   std::vector<const TriangleMesh*> all{&s.mean};
   for (const ModeSurface& m : s.modes) all.push_back(&m.mesh);
   for (const GroupSurface& g : s.groups) all.push_back(&g.mesh);
+  for (const TrendSurface& t : s.trend) all.push_back(&t.mesh);
   const RenderFraming framing = framingFor(all);
 
   PictureRow mean;
@@ -283,6 +309,34 @@ void makePictures(const AnalysisResults& r, const ReconstructedSurfaces& s, cons
                                        modeSampleFileStem(k, sig[i]), lab));
       }
     f.shapes.push_back(row);
+  }
+
+  if (!s.trend.empty()) {
+    // One symmetric colour scale for every trend picture: displacement from the mean along its normals.
+    double range = 0.0;
+    for (const TrendSurface& ts : s.trend) range = std::max(range, maxAbs(ts.mesh.pointData.at("normal_displacement")));
+    if (range <= 0) range = 1.0;
+    const std::string scale = "displacement from the mean shape along the mean surface normal (outward red)";
+    int subject = -2;
+    for (size_t i = 0; i < s.trend.size(); ++i) {
+      const TrendSurface& ts = s.trend[i];
+      if (ts.subject != subject) {
+        PictureRow row;
+        row.title = ts.subject >= 0 ? "Subject " + r.timeTrend.subjects[size_t(ts.subject)] + ": its own trend"
+                    : r.timeTrend.mixedEffects ? "Population trend (fixed effects of the mixed-effects fit)"
+                                               : "Regression line";
+        row.scaleLabel = scale;
+        row.lo = -range;
+        row.hi = range;
+        f.trend.push_back(row);
+        subject = ts.subject;
+      }
+      const size_t nViews = ts.subject >= 0 ? 1 : std::min<size_t>(2, views.size());
+      for (size_t v = 0; v < nViews; ++v)
+        f.trend.back().pictures.push_back(picture(ts.mesh, ts.mesh.pointData.at("normal_displacement").col(0),
+                                                  {-range, range}, views[v], framing, outputDir, o,
+                                                  "trend_" + std::to_string(i), ts.label));
+    }
   }
 
   for (const GroupComparison& c : r.groupComparisons) {

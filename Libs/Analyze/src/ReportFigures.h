@@ -30,6 +30,8 @@ struct Figures {
   std::vector<PictureRow> shapes;                   ///< mean and modes
   std::vector<PictureRow> groups;                   ///< group differences on the mean
   std::vector<Figure> correspondence;               ///< correspondence-error histogram and maps
+  std::vector<Figure> trendPlot;                    ///< mode-1 score against t with the fitted line
+  std::vector<PictureRow> trend;                    ///< shapes on the fitted time trend
 };
 
 /// SVG plots into outputDir/options.imageDir.

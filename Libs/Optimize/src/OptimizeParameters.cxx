@@ -1,5 +1,7 @@
 #include "pssm/Optimize/OptimizeParameters.h"
 
+#include "pssm/Common/Exceptions.h"
+#include "pssm/IO/CovariateFile.h"
 #include "pssm/Optimize/DomainRegistry.h"
 #include "pssm/Optimize/TimeShapeModels.h"
 #include <Eigen/Geometry>
@@ -56,6 +58,15 @@ void addIoTags(ParameterTable& t) {
         "With explanatory_variable: > 1 = shapes come individual-major, this many per subject, and the model is "
         "linear mixed effects (shape_model mixed_effects, chosen when shape_model is not given).")
       .range(1, 1e9);
+  t.addNoDefault("covariates_file", T::Path,
+                 "Instead of explanatory_variable / timepts_per_subject: the covariates CSV that pssm-analyze reads "
+                 "(docs/conventions.md), one row per shape in input order; explanatory_column names the column that "
+                 "is the explanatory variable, its optional `subject` column the individual of each shape (an id on "
+                 "several rows: linear mixed effects, any number of visits per subject; else regression) and its "
+                 "optional `shape` column is checked against the inputs.")
+      .input();
+  t.addNoDefault("explanatory_column", T::String,
+                 "With covariates_file: the name of its numeric column that is the explanatory variable.");
 }
 
 void addScheduleTags(ParameterTable& t) {
@@ -233,6 +244,54 @@ void addConstraintTags(ParameterTable& t) {
   t.addNoDefault("fixed_domains", T::IntList, "Domains whose particles never move (need point_files).").atLeast(0);
 }
 
+// The explanatory variable and subjects of <covariates_file> / <explanatory_column>, checked
+// against the inputs (one row per shape, names, contradicting rows, the column). ParseError.
+ExplanatoryColumn covariatesTimeModel(const Parameters& p) {
+  const CovariateTable table = readCovariateCsv(p.getPath("covariates_file"));
+  const auto inputs = p.getPathList("inputs");
+  const size_t dps = size_t(p.getInt("domains_per_shape"));
+  std::vector<std::string> first;
+  for (size_t i = 0; i + dps <= inputs.size(); i += dps) first.push_back(inputs[i]);
+  checkCovariateRows(table, first);
+  ExplanatoryColumn e = explanatoryColumn(table, p.getString("explanatory_column"));
+  if (p.given("shape_model") && p.getString("shape_model") == "mixed_effects" && e.subjects.empty())
+    throw ParseError(table.path, table.headerLine, "subject",
+                     "<shape_model> mixed_effects needs a `subject` column (the individual of each shape)");
+  return e;
+}
+
+void checkCovariates(const Parameters& p, std::vector<ParseIssue>& out) {
+  if (p.given("explanatory_column") && !p.given("covariates_file"))
+    out.push_back(p.issue("explanatory_column", "<explanatory_column> is given but <covariates_file> is not"));
+  if (!p.given("covariates_file")) return;
+  bool usable = true;
+  if (!p.given("explanatory_column")) {
+    out.push_back(p.issue("covariates_file",
+                          "<covariates_file> needs <explanatory_column> (the name of the column that is the "
+                          "explanatory variable)"));
+    usable = false;
+  }
+  if (p.has("explanatory_variable")) {
+    out.push_back(p.issue("explanatory_variable",
+                          "both <explanatory_variable> and <covariates_file> give the explanatory variable: use one"));
+    usable = false;
+  }
+  if (p.given("timepts_per_subject")) {
+    out.push_back(p.issue("timepts_per_subject",
+                          "<timepts_per_subject> with <covariates_file>: the subjects come from the file's `subject` "
+                          "column; leave timepts_per_subject out"));
+    usable = false;
+  }
+  if (!usable || !std::filesystem::is_regular_file(p.getPath("covariates_file"))) return;  // (reported as an input)
+  try {
+    covariatesTimeModel(p);
+  } catch (const ParseError& e) {
+    out.insert(out.end(), e.issues().begin(), e.issues().end());
+  } catch (const IOError& e) {
+    out.push_back(p.issue("covariates_file", e.what()));
+  }
+}
+
 size_t listSize(const Parameters& p, const std::string& key) {
   if (!p.has(key)) return 0;
   const auto* s = p.table().find(key);
@@ -348,6 +407,7 @@ ParameterTable buildTable() {
   addInternalTags(t);
   t.addCheck(checkLists);
   t.addCheck(checkValues);
+  t.addCheck(checkCovariates);
   return t;
 }
 
@@ -412,7 +472,13 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   o.coverageSamples = p.getInt("coverage_samples");
   o.shapeModel = p.getString("shape_model");
   o.meanModelIterations = p.getInt("mean_model_iterations");
-  if (p.has("explanatory_variable")) {
+  if (p.given("covariates_file")) {
+    // the same resolution as explanatory_variable / timepts_per_subject, from the file's columns
+    const ExplanatoryColumn e = covariatesTimeModel(p);
+    o.shapeModelInput.explanatory = e.values;
+    if (!p.given("shape_model")) o.shapeModel = e.repeatedSubjects ? "mixed_effects" : "regression";
+    if (o.shapeModel == "mixed_effects") o.shapeModelInput.subjects = e.subjects;
+  } else if (p.has("explanatory_variable")) {
     o.shapeModelInput.explanatory = p.getDoubleList("explanatory_variable");
     const int tps = p.getInt("timepts_per_subject");
     if (!p.given("shape_model")) o.shapeModel = tps > 1 ? "mixed_effects" : "regression";

@@ -1,4 +1,4 @@
-#include "TimeModelOutputs.h"
+#include "pssm/Optimize/TimeModelOutputs.h"
 
 #include <cmath>
 #include <filesystem>
@@ -12,7 +12,7 @@
 
 namespace fs = std::filesystem;
 
-namespace pssm::detail {
+namespace pssm {
 
 namespace {
 using Json = nlohmann::ordered_json;
@@ -175,4 +175,4 @@ std::vector<std::string> writeTimeModelOutputs(const FittedShapeModel& fit, cons
   return written;
 }
 
-}  // namespace pssm::detail
+}  // namespace pssm

@@ -1,25 +1,8 @@
 #pragma once
-// Output files of a run whose optimization used a time model (internal to OptimizeRun; the
-// formats are in docs/algorithms/time-models.md, "Outputs"): the reference's slope / intercept
-// files (notes §2.4, §5.3) and regression.json / mixed_effects.json, all in world units.
-#include <string>
-#include <vector>
-
-#include "pssm/Optimize/Schedule.h"
+// The run's time-model outputs (internal name of the public pssm/Optimize/TimeModelOutputs.h).
+#include "pssm/Optimize/TimeModelOutputs.h"
 
 namespace pssm::detail {
-
-struct TimeModelOutputInfo {
-  std::string outputDir;
-  std::string pointsPrefix;                 ///< <output_points_prefix> ("" : files named slope, intercept, ...)
-  std::vector<std::string> shapeNames;      ///< one per shape (its first domain's input stem)
-  std::vector<int> particlesPerDomain;      ///< per domain type
-  int dimension = 3;
-  double unit = 1.0;                        ///< world length per shape-space unit (Schedule::shapeSpaceUnit)
-};
-
-/// Write the model's files; returns their paths (slope, intercept[, sloperand, interceptrand], json).
-/// InvalidArgument for a model without outputs (the mean).
-std::vector<std::string> writeTimeModelOutputs(const FittedShapeModel& fit, const TimeModelOutputInfo& info);
-
+using pssm::TimeModelOutputInfo;
+using pssm::writeTimeModelOutputs;
 }  // namespace pssm::detail

@@ -20,6 +20,17 @@ struct AnalysisSettings {
   std::vector<std::string> groupLabels;     ///< N labels or empty
   std::vector<std::string> covariateNames;  ///< numeric covariates
   Matrix covariates;                        ///< N x covariateNames.size() or empty
+  /// The explanatory variable of the time-trend analysis (docs/algorithms/time-models.md,
+  /// "pssm-analyze"): N values or empty (no test), its name for the outputs, the subject of each
+  /// shape (N ids or empty; an id seen twice adds the mixed-effects fit), the PCA modes the
+  /// regression test uses, and the EM settings of the mixed-effects fit. The test's permutations
+  /// and seed are groups.permutations and groups.seed.
+  std::vector<double> explanatory;
+  std::string explanatoryName;
+  std::vector<std::string> subjectIds;
+  int regressionModes = 2;
+  int mixedEffectsIterations = 10000;
+  double mixedEffectsTolerance = 1e-10;
   std::vector<std::string> meshFiles;       ///< optional, N * domainsPerShape
   std::string templateMesh;                 ///< optional
   std::string outputDir;                    ///< must be set before writing

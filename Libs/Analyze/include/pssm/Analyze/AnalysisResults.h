@@ -8,6 +8,8 @@
 // (x y z interleaved), and the domains of a multi-domain shape follow one another
 // (domain 0's particles, then domain 1's, ...; counts in particlesPerDomain).
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,40 @@ struct CovariateRegression {
   int permutations = 0;
 };
 
+class MixedEffectsShapeModel;  // pssm/Optimize/TimeShapeModels.h
+
+/// The time-trend analysis of one explanatory variable t (docs/algorithms/time-models.md,
+/// "pssm-analyze on given particles"): the regression test on the leading PCA modes
+/// (ModeRegression.h), the regression line of the whole shape, and with repeated subjects the
+/// linear mixed-effects fit. All in world units (the particles as read).
+struct TimeTrendResult {
+  bool available = false;
+  std::string variable;  ///< the column name, or "explanatory_variable"
+  Vector t;              ///< N
+
+  int modesRequested = 2;
+  int modes = 0;              ///< PCA modes used (<= modesRequested)
+  double rSquared = 0;        ///< of the mode scores on t (eq. 7 over the modes)
+  double fStatistic = 0;      ///< eq. 6, m = 2
+  double pParametric = 1;     ///< F(1, N - 2) upper tail
+  double pPermutation = 1;    ///< (B + 1) / (P + 1)
+  int permutations = 0;       ///< P
+  int exceed = 0;             ///< B
+  double nullMin = 0, nullMax = 0;  ///< range of the permuted F
+  std::uint64_t seed = 1;
+  Matrix scores;              ///< N x modes
+  Vector scoreIntercept, scoreSlope;  ///< modes: score_k ~ a_k + b_k t
+
+  Vector intercept, slope;  ///< D: the least-squares shape line x(t) = intercept + slope t
+
+  /// Subjects (distinct ids in order of first appearance) and each shape's index into them; empty
+  /// without a subject column.
+  std::vector<std::string> subjects;
+  std::vector<int> subjectOfShape;
+  /// The mixed-effects fit on the shapes (rows = coordinates) when a subject id repeats, else null.
+  std::shared_ptr<const MixedEffectsShapeModel> mixedEffects;
+};
+
 struct AnalysisResults {
   std::string outputDir;  ///< where every output goes (exists when results are handed on)
 
@@ -98,6 +134,7 @@ struct AnalysisResults {
   std::vector<std::string> covariateNames;  ///< numeric covariate columns (e.g. "age")
   Matrix covariates;                        ///< N x covariateNames.size(), or empty
   std::vector<CovariateRegression> regressions;  ///< one per non-constant covariate
+  TimeTrendResult timeTrend;                     ///< available when an explanatory variable was given
 
   // ---- evaluation
   EvaluationCurves evaluationReference;  ///< definition "reference" (reference ShapeEvaluation)

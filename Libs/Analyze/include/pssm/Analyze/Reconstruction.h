@@ -21,6 +21,8 @@ struct ReconstructionOptions {
   int templateSubject = -1;
   /// Number of leading modes reconstructed at each AnalysisResults::modeSigmas value.
   int maxModes = 3;
+  /// Subjects whose own trend (mixed effects) is reconstructed, in order of first appearance.
+  int maxTrendSubjects = 6;
   /// Icosphere subdivisions of the template built from the particles when no mesh is given
   /// (level 4: 2562 vertices).
   int sphereSubdivisions = 4;
@@ -39,6 +41,14 @@ struct GroupSurface {
   TriangleMesh mesh;
 };
 
+/// A shape on the fitted time trend (AnalysisResults::timeTrend, TimeTrend.h's trendShape).
+struct TrendSurface {
+  std::string label;  ///< e.g. "t = 2.5 (min)" or "subject ann, t = 1"
+  int subject = -1;   ///< -1: the regression line / population trend; else index into timeTrend.subjects
+  double t = 0.0;
+  TriangleMesh mesh;  ///< arrays: displacement (from the mean mesh), normal_displacement
+};
+
 struct ReconstructedSurfaces {
   bool available = false;     ///< false: no surfaces (see note)
   std::string note;           ///< how the template was obtained, or why there are no surfaces
@@ -47,6 +57,10 @@ struct ReconstructedSurfaces {
   TriangleMesh mean;          ///< mean shape, with the point-data arrays listed in the docs
   std::vector<ModeSurface> modes;
   std::vector<GroupSurface> groups;
+  /// With a time trend: the line (population trend) at the smallest, mean and largest t, then for
+  /// the mixed-effects fit each of the first ReconstructionOptions::maxTrendSubjects subjects'
+  /// trend at its own smallest and largest t.
+  std::vector<TrendSurface> trend;
   std::vector<std::string> files;  ///< written files, relative to the output directory
 };
 

@@ -6,6 +6,7 @@ PKGS=(build-essential cmake ninja-build ccache pkg-config
       libinsighttoolkit5-dev libvtk9-dev libeigen3-dev libtinyxml2-dev nlohmann-json3-dev
       libgtest-dev googletest libbenchmark-dev libcli11-dev libomp-dev
       libcgal-dev libgmp-dev libmpfr-dev zlib1g-dev
+      libopenmpi-dev openmpi-bin  # optional MPI ranks of pssm-permute (tested with mpirun -np 2)
       chromium)  # chromium: headless check of the HTML analysis report (Testing/AnalyzeReport)
 missing=()
 for p in "${PKGS[@]}"; do

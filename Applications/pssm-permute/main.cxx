@@ -14,6 +14,7 @@
 #include "ToolMain.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Logger.h"
+#include "pssm/IO/CovariateFile.h"
 #include "pssm/Optimize/OptimizeParameters.h"
 #include "pssm/Optimize/PermutationTest.h"
 
@@ -29,9 +30,15 @@ std::pair<int, int> parseShard(const std::string& text) {
   return {i - 1, k};
 }
 
-/// TEMPWIRE: replaced by the covariates file's group column after the analyze-time merge.
-std::vector<std::string> shapeGroups(const pssm::OptimizeSettings& s) {
-  throw pssm::InvalidArgument(s.parameterFile + ": TEMPWIRE");
+/// The group label of every shape for the group-trend test: the `group` column of the parameter
+/// file's <covariates_file> (its rows were checked against the inputs when the file was read).
+std::vector<std::string> shapeGroups(const pssm::Parameters& p) {
+  if (!p.given("covariates_file"))
+    throw pssm::InvalidArgument(p.file() + ": the group-trend test needs <covariates_file> with a group column");
+  const pssm::CovariateTable t = pssm::readCovariateCsv(p.getPath("covariates_file"));
+  if (t.groups.empty())
+    throw pssm::InvalidArgument(p.getPath("covariates_file") + ": no group column (the group-trend test needs one)");
+  return t.groups;
 }
 
 }  // namespace
@@ -79,7 +86,7 @@ int main(int argc, char** argv) {
     o.test = permutationTestKind(test);
     o.seed = std::uint64_t(seed);
     std::tie(o.shard, o.shards) = parseShard(shard);
-    if (o.test == PermutationTestKind::GroupTrend) o.groups = shapeGroups(settings);
+    if (o.test == PermutationTestKind::GroupTrend) o.groups = shapeGroups(*params);
     o.showProgress = tool.verbosity() > 0;
     int rank = 0;
 #ifdef PSSM_HAVE_MPI

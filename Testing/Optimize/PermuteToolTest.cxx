@@ -193,6 +193,68 @@ TEST(PermuteTool, RandomEffectsOfRealIndividualsBeatPermutedAssignments) {
   EXPECT_EQ(p1.at("permutation").size(), 12u);
 }
 
+// Two groups of 3 individuals x 3 visits: group b grows by 0.8 per unit t, group a not; the
+// intercepts (individual offsets) are alike. The slopes' T^2 beats every relabelling, the
+// intercepts' does not. Groups and subjects come from <covariates_file>.
+TEST(PermuteTool, GroupTrendSeparatesSlopesNotIntercepts) {
+  const std::string dir = freshDirectory("permute-groups");
+  std::vector<double> radii;
+  std::string csv = "subject,group,t\n";
+  const double offset[6] = {0.0, 1.0, -1.0, 0.1, 0.9, -1.1};
+  for (int i = 0; i < 6; ++i)
+    for (int v = 0; v < 3; ++v) {
+      const double growth = i < 3 ? 0.0 : 0.8;
+      radii.push_back(6.0 + offset[i] + growth * v);
+      csv += "ind" + std::to_string(i) + "," + (i < 3 ? "a" : "b") + "," + std::to_string(v) + "\n";
+    }
+  const auto inputs = makeSpheres(dir, radii);
+  std::ofstream(dir + "/cov.csv") << csv;
+  std::string xml = "<?xml version=\"1.0\" ?>\n<inputs>\n";
+  for (const auto& f : inputs) xml += fs::path(f).filename().string() + "\n";
+  xml += "</inputs>\n<covariates_file>cov.csv</covariates_file>\n<explanatory_column>t</explanatory_column>\n"
+         "<output_dir>out</output_dir>\n" + kRun;
+  std::ofstream(dir + "/params.xml") << xml;
+  ASSERT_EQ(run(permute(dir + "/params.xml --test group-trend --permutations 9 --output-dir " + dir + "/perm")), 0);
+  const json r = json::parse(readFileBytes(dir + "/perm/permutation_test.json"));
+  EXPECT_EQ(r.at("test"), "group-trend");
+  std::cout << "slope T2 " << r["slope"]["statistic"] << " (null " << r["slope"]["null_min"] << " .. "
+            << r["slope"]["null_max"] << "), intercept T2 " << r["intercept"]["statistic"] << " (null "
+            << r["intercept"]["null_min"] << " .. " << r["intercept"]["null_max"] << ")\n";
+  // T^2 is symmetric in the two groups: the swapped labelling (a <-> b) is exactly as extreme, and
+  // a random relabelling may draw the observed one again; no other labelling may reach it
+  const double observed = r["slope"]["statistic"].get<double>();
+  EXPECT_GE(observed, r["slope"]["null_max"].get<double>());
+  int extreme = 0;
+  for (int k = 1; k <= 9; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/perm/permutations/perm_%06d.json", k);
+    const json pk = json::parse(readFileBytes(dir + name));
+    if (pk["statistics"]["slope"].get<double>() >= observed * (1 - 1e-10)) {
+      ++extreme;
+      const json& labels = pk.at("permutation");
+      EXPECT_TRUE(labels == json::array({1, 1, 1, 0, 0, 0}) || labels == json::array({0, 0, 0, 1, 1, 1})) << k << labels;
+    }
+  }
+  EXPECT_EQ(r["slope"]["as_extreme"].get<int>(), extreme);
+  EXPECT_LE(r["slope"]["p_value"].get<double>(), 0.2);
+  EXPECT_GT(r["intercept"]["p_value"].get<double>(), 0.2);
+  EXPECT_EQ(r.at("unpermuted").at("groups"), json::array({"a", "b"}));
+  // the permuted labels are per individual (6), not per shape
+  EXPECT_EQ(json::parse(readFileBytes(dir + "/perm/permutations/perm_000003.json")).at("permutation").size(), 6u);
+  // no group column: exit 2 naming the file
+  std::ofstream(dir + "/cov.csv") << "subject,t\n" + [&] {
+    std::string rows;
+    for (int i = 0; i < 6; ++i)
+      for (int v = 0; v < 3; ++v) rows += "ind" + std::to_string(i) + "," + std::to_string(v) + "\n";
+    return rows;
+  }();
+  EXPECT_EQ(run(permute(dir + "/params.xml --test group-trend --permutations 2 --output-dir " + dir + "/p2 2> " + dir +
+                        "/err.txt")),
+            2);
+  EXPECT_NE(readFileBytes(dir + "/err.txt").find("cov.csv: no group column"), std::string::npos)
+      << readFileBytes(dir + "/err.txt");
+}
+
 TEST(PermuteTool, BadInputExitsWith2) {
   const RegressionCohort c = regressionCohort("permute-bad");
   auto check = [&](const std::string& args, const std::string& message) {

@@ -367,13 +367,16 @@ PermutationShardSummary PermutationRunner<D>::run() {
   std::size_t done = 0;
   for (int k : todo) {
     const auto t0 = std::chrono::steady_clock::now();
+    const bool first = !sharedReady_;
     std::vector<int> permutation;
     const Statistics st = compute(std::max(k, 0), permutation);
     if (k >= 0) {
       writePermFile(k, st, permutation);
       ++sum.computed;
     }
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // the permutation's own time (the shared phases run inside the first call)
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+                       (first ? sharedSeconds_ : 0.0);
     seconds.push_back(sec);
     std::string detail = "k " + std::to_string(std::max(k, 0));
     for (const auto& [name, v] : st.values) detail += " " + name + " " + formatDouble(v);

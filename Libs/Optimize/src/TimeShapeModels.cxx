@@ -84,6 +84,7 @@ struct RowWork {
   std::vector<double> values;  ///< the current row of Y or of the gradient
   std::vector<Mat2> G, GS;
   std::vector<Vec2> zy, b;
+  std::vector<double> yy;  ///< per subject: sum of y_n^2 (project)
   Mat2 XtWX;
   Vec2 alpha;
 
@@ -106,15 +107,28 @@ struct RowWork {
     return XtWX.determinant() > 0;
   }
 
-  /// zy_i = Z_i^T y_i.
+  /// zy_i = Z_i^T y_i and yy_i = y_i^T y_i.
   void project(const double* y) {
     const size_t m = subjects();
     zy.resize(m);
+    yy.resize(m);
     for (size_t i = 0; i < m; ++i) {
       Vec2 s = Vec2::Zero();
-      for (int n : (*shapes)[i]) s += y[n] * Vec2(1.0, (*t)[n]);
+      double q = 0;
+      for (int n : (*shapes)[i]) {
+        s += y[n] * Vec2(1.0, (*t)[n]);
+        q += y[n] * y[n];
+      }
       zy[i] = s;
+      yy[i] = q;
     }
+  }
+
+  /// e_i^T e_i with e_i = y_i - Z_i (alpha + b_i), from the sufficient statistics of project():
+  /// y^T y - 2 beta^T Z^T y + beta^T S beta (O(1) per subject instead of O(n_i)).
+  double residualSquares(size_t i) const {
+    const Vec2 beta = alpha + b[i];
+    return yy[i] - 2.0 * beta.dot(zy[i]) + beta.dot((*S)[i] * beta);
   }
 
   /// alpha = (X^T W X)^-1 X^T W y (GLS) and b_i = D Z_i^T W_i (y_i - X_i alpha) (empirical Bayes).
@@ -215,10 +229,13 @@ void MixedEffectsShapeModel::residuals(const Matrix& Y, Matrix& R) {
     std::vector<double>& y = w.values;
 #pragma omp for schedule(static)
     for (Eigen::Index r = 0; r < rows; ++r) {
-      for (Eigen::Index n = 0; n < N; ++n) y[size_t(n)] = Y(r, n);
+      // the row about its mean (added back to the intercept): the sums of squares below are
+      // formed from sufficient statistics, which is accurate for centred values
+      const double mean = Y.row(r).mean();
+      for (Eigen::Index n = 0; n < N; ++n) y[size_t(n)] = Y(r, n) - mean;
       const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
       if (*lo == *hi) {  // a constant row: the model is exact, nothing to estimate
-        fixedIntercept_[r] = *lo;
+        fixedIntercept_[r] = Y(r, 0);
         fixedSlope_[r] = 0;
         sigma2_[r] = 0;
         covariance_.row(r).setZero();
@@ -242,10 +259,7 @@ void MixedEffectsShapeModel::residuals(const Matrix& Y, Matrix& R) {
         double ssq = 0, trace = 0;
         Mat2 Dsum = Mat2::Zero();
         for (size_t i = 0; i < m; ++i) {
-          for (int n : shapes[i]) {
-            const double e = w.residual(y.data(), n, i);
-            ssq += e * e;
-          }
+          ssq += std::max(w.residualSquares(i), 0.0);
           trace += w.GS[i].trace();
           const Mat2 ZWZ = (S[i] - S[i] * w.GS[i]) / s2;
           Dsum += w.b[i] * w.b[i].transpose() + D - D * ZWZ * D;
@@ -280,7 +294,7 @@ void MixedEffectsShapeModel::residuals(const Matrix& Y, Matrix& R) {
         failed[size_t(r)] = 1;
         continue;
       }
-      fixedIntercept_[r] = w.alpha[0];
+      fixedIntercept_[r] = w.alpha[0] + mean;
       fixedSlope_[r] = w.alpha[1];
       sigma2_[r] = s2;
       covariance_(r, 0) = D(0, 0);

@@ -4,6 +4,8 @@
 //   pssm-bench-optimize scaling [iterations]        shapes 10..1000 x particles 128..1024
 //   pssm-bench-optimize defaults <dir>              20 ellipsoids x 256, v5.2 defaults, files in <dir>
 //   pssm-bench-optimize point <shapes> <particles> <iterations>
+//   pssm-bench-optimize timemodels [shapes] [particles] [iterations]
+//                                                   mean vs regression vs mixed-effects iteration cost
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +20,7 @@
 #include "pssm/Optimize/OptimizeRun.h"
 #include "pssm/Optimize/Optimizer.h"
 #include "pssm/Optimize/Schedule.h"
+#include "pssm/Optimize/ShapeModelRegistry.h"
 #include "pssm/Particles/ImplicitSurfaceDomain.h"
 
 using namespace pssm;
@@ -81,6 +84,62 @@ void scalingPoint(int shapes, int particles, int iterations) {
   std::fflush(stdout);
 }
 
+/// The optimization phase's cost per iteration with each shape model from one initialized state:
+/// `shapes` ellipsoids whose radii grow with t (4 visits per subject for mixed effects), the same
+/// particles and transforms before every timed run. Prints ms per iteration and the ratio to the
+/// mean model.
+int timeModels(int shapes, int particles, int iterations) {
+  ParticleSystem<3> ps(shapes, 1);
+  ShapeModelInput input;
+  for (int s = 0; s < shapes; ++s) {
+    const double t = double(s % 4) + 0.1 * double(s / 4);
+    const double a = 0.15 * double((s / 4) % 5);  // the subject's own offset
+    ps.setDomain(s, ellipsoidDomain(PointD<3>(8 + a + 0.6 * t, 9 - 0.3 * t, 7 + 0.2 * a)));
+    input.explanatory.push_back(t);
+    input.subjects.push_back("s" + std::to_string(s / 4));
+  }
+  ScheduleOptions so;
+  so.numberOfParticles = {particles};
+  so.iterationsPerSplit = 3;
+  so.initCriterion = 0;
+  so.splitPlacement = 0;
+  so.procrustesInterval = 0;
+  Schedule<3> schedule(ps, so, /*initializeOnly=*/true, {std::make_shared<PositionFeature<3>>(1.0)});
+  schedule.run();
+  std::vector<PositionsD<3>> start;
+  for (int d = 0; d < ps.numDomains(); ++d) start.push_back(ps.localPositions(d));
+  const OptimizerState state = schedule.optimizer().state();
+  std::printf("threads %d, %d shapes x %d particles, %d iterations\n%-14s %10s %10s %8s\n", threadCount(), shapes,
+              particles, iterations, "model", "wall_ms/it", "cpu_ms/it", "ratio");
+  double meanCpu = 0;
+  for (const std::string model : {"mean", "regression", "mixed_effects"}) {
+    ps.setAllLocalPositions(start, /*project=*/false);
+    for (int s = 0; s < shapes; ++s) ps.setProcrustesTransform(s, TransformD<3>::Identity());
+    Optimizer<3>& opt = schedule.optimizer();
+    opt.state() = state;
+    PhaseSettings phase;
+    phase.name = "optimize_" + model;
+    phase.iterations = iterations;
+    phase.weight = 1.0;
+    phase.correspondence = std::make_shared<EnsembleEntropyTerm>(shapeModelType(model).make(input, shapes));
+    phase.startRegularization = 10;
+    phase.endRegularization = 0.1;
+    phase.procrustesInterval = 10;
+    phase.procrustes.minimumPoints = 10;
+    phase.criterion = 0;
+    opt.startPhase(phase);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    opt.run(phase);
+    const double wall = secondsSince(t0), cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    if (model == "mean") meanCpu = cpu;
+    std::printf("%-14s %10.2f %10.2f %8.3f\n", model.c_str(), 1e3 * wall / iterations, 1e3 * cpu / iterations,
+                cpu / meanCpu);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 int scaling(int iterations) {
   std::printf("threads %d\n shapes particles iters     wall_s      cpu_s  wall_us/spi   cpu_us/spi\n", threadCount());
   for (int s : {10, 20, 40, 80, 160}) scalingPoint(s, 256, iterations);
@@ -126,6 +185,9 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "scaling";
   if (const char* t = std::getenv("PSSM_THREADS")) setThreadCount(std::atoi(t));
   try {
+    if (mode == "timemodels")
+      return timeModels(argc > 2 ? std::atoi(argv[2]) : 40, argc > 3 ? std::atoi(argv[3]) : 256,
+                        argc > 4 ? std::atoi(argv[4]) : 50);
     if (mode == "scaling") return scaling(argc > 2 ? std::atoi(argv[2]) : 20);
     if (mode == "defaults") return defaults(argc > 2 ? argv[2] : "/tmp/pssm-bench-optimize");
     if (mode == "point" && argc > 4) {

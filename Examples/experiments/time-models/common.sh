@@ -1,0 +1,61 @@
+# Shared steps of the time-model experiments (sourced): groom a pssm-generate cohort into
+# distance transforms and write an optimize parameter file for it.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
+BIN="${PSSM_BIN:-$root/build/bin}"
+THREADS="${PSSM_THREADS:-0}"
+PARTICLES="${PSSM_PARTICLES:-256}"
+SPLIT_ITERATIONS="${PSSM_SPLIT_ITERATIONS:-100}"
+OPT_ITERATIONS="${PSSM_OPT_ITERATIONS:-300}"
+
+# groom DIR: DIR/cohort/*.nrrd -> DIR/groomed/*_DT.nrrd (one frame for all: the tori share the origin)
+groom() {
+  local dir="$1"
+  cat > "$dir/groom.xml" <<XML
+<?xml version="1.0" ?>
+<groom>
+  <input_dir>cohort</input_dir>
+  <input_glob>*.nrrd</input_glob>
+  <output_dir>groomed</output_dir>
+  <steps>
+    <binarize/>
+    <pad>4</pad>
+    <antialias/>
+    <distance/>
+    <blur><sigma>1</sigma></blur>
+  </steps>
+</groom>
+XML
+  "$BIN/pssm-groom" "$dir/groom.xml" --threads "$THREADS" --quiet
+}
+
+# optimize_xml DIR T_VALUES [EXTRA_XML]: DIR/optimize.xml over DIR/groomed/*_DT.nrrd (sorted, the
+# cohort's order) with <explanatory_variable> T_VALUES (empty: the mean model)
+optimize_xml() {
+  local dir="$1" t="$2" extra="${3:-}"
+  {
+    echo '<?xml version="1.0" ?>'
+    echo "<number_of_particles>$PARTICLES</number_of_particles>"
+    echo "<iterations_per_split>$SPLIT_ITERATIONS</iterations_per_split>"
+    echo "<optimization_iterations>$OPT_ITERATIONS</optimization_iterations>"
+    echo '<starting_regularization>100</starting_regularization>'
+    echo '<ending_regularization>0.1</ending_regularization>'
+    echo '<relative_weighting>10</relative_weighting>'
+    echo '<initial_relative_weighting>0.05</initial_relative_weighting>'
+    echo '<procrustes_interval>10</procrustes_interval>'
+    echo '<procrustes_scaling>0</procrustes_scaling>'
+    echo '<checkpointing_interval>0</checkpointing_interval>'
+    echo '<save_init_splits>0</save_init_splits>'
+    echo '<output_dir>particles</output_dir>'
+    [ -n "$t" ] && echo "<explanatory_variable>$t</explanatory_variable>"
+    echo "$extra"
+    echo '<inputs>'
+    (cd "$dir" && ls groomed/*_DT.nrrd)
+    echo '</inputs>'
+  } > "$dir/optimize.xml"
+}
+
+# csv_column FILE NAME: the values of column NAME, space separated
+csv_column() {
+  awk -F, -v name="$2" 'NR==1{for(i=1;i<=NF;i++) if($i==name) c=i; next} {printf "%s ", $c}' "$1"
+}

@@ -5,7 +5,7 @@ target_link_libraries(pssmMeshTestShapes PUBLIC ParticleSSM::Common)
 pssm_target_warnings(pssmMeshTestShapes)
 
 pssm_add_gtest(NAME pssmMeshTests
-  SOURCES MeshTopologyTest.cxx MeshFIMTest.cxx GeodesicTableTest.cxx LandmarkDistanceTest.cxx
+  SOURCES MeshTopologyTest.cxx MeshFIMTest.cxx GeodesicTableTest.cxx LandmarkDistanceTest.cxx ClosestPointTreeTest.cxx
   LIBS ParticleSSM::Mesh pssmMeshTestShapes
   LABEL unit)
 

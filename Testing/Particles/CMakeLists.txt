@@ -3,6 +3,14 @@ pssm_add_gtest(NAME ParticlesTests
   LIBS ParticleSSM::Particles ParticleSSM::IO ParticleSSM::ImageIO
   LABEL unit)
 
+# The mesh domain (issue 12) on the generated surfaces of Testing/Mesh (MeshShapes).
+if(TARGET pssmMeshTestShapes)
+  pssm_add_gtest(NAME MeshDomainTests
+    SOURCES MeshDomainTest.cxx
+    LIBS ParticleSSM::Particles ParticleSSM::Mesh pssmMeshTestShapes
+    LABEL unit)
+endif()
+
 # Benchmark (not a test): per-particle domain operations and neighbour queries.
 if(PSSM_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)

@@ -119,7 +119,9 @@ void addScheduleTags(ParameterTable& t) {
       .range(0, 1e6);
   t.add("domain_type", T::String, "image",
         "v6: what the <inputs> are; one of the registered domain types (pssm/Optimize/DomainRegistry.h): "
-        "'image' = distance transforms.");
+        "'image' = distance transforms, 'mesh' = triangle meshes. An input whose extension only one type reads "
+        "(.nrrd .nhdr .nii .nii.gz .mha .mhd: image; .ply .stl .obj .vtp .off: mesh) is of that type whatever this "
+        "says, so image and mesh domains can be mixed; .vtk and other extensions take this type.");
   t.addIgnored("visualizer_enable", T::Bool, "v6 visualizer.");
   t.addIgnored("visualizer_wireframe", T::Bool, "v6 visualizer.");
   t.addIgnored("visualizer_screenshot_directory", T::String, "v6 visualizer.");

@@ -292,11 +292,7 @@ RunSummary Run<D>::execute() {
 
 RunSummary runOptimization(const OptimizeSettings& settings, const Parameters& params, const RunOptions& options) {
   if (settings.inputs.empty()) throw InvalidArgument("no <inputs>");
-  const DomainType* type = findDomainType(settings.domainType);
-  if (!type)
-    throw InvalidArgument("<domain_type> '" + settings.domainType + "' is not a domain type (known: " +
-                          domainTypeNames() + ")");
-  const int dim = type->dimensionOf(settings.inputs.front());
+  const int dim = domainDimension(settings.domainType, settings.inputs.front());
   if (dim == 2) return Run<2>(settings, params, options).execute();
   if (dim == 3) return Run<3>(settings, params, options).execute();
   throw InvalidArgument(settings.inputs.front() + ": " + std::to_string(dim) + "D input; domains must be 2D or 3D");

@@ -191,7 +191,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
     const int dom = system_.domainIndex(shape, d);
     if (system_.isDomainFixed(dom)) continue;
     const auto& domain = system_.domain(dom);
-    const auto& constraints = domain.constraints();
+    const bool hasVirtual = domain.hasVirtualParticles();
     const int n = system_.numParticles(d);
     const double rMax = maxRadius(dom), spacing = domain.spacing();
     SurfaceEntropyOptions so = options_.sampling;
@@ -231,8 +231,8 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
                           : 1.0;
           nbs.push_back(nb);
         }
-        if (!constraints.empty()) {
-          constraints.virtualParticles(x, radius, virt);
+        if (hasVirtual) {
+          domain.virtualParticles(x, radius, virt);
           for (const auto& v : virt) {
             SamplingNeighbor<D> nb;
             nb.position = v;

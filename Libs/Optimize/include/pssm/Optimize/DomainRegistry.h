@@ -1,7 +1,7 @@
 #pragma once
 // Domain types by name (<domain_type>): how the file layer turns one input file into a particle
 // domain (pssm/Particles/SurfaceDomain.h). "image" (distance transforms -> ImplicitSurfaceDomain)
-// is built in. A new kind (mesh, contour, ...) is a SurfaceDomain subclass in its own files, a
+// and "mesh" (triangle meshes -> MeshSurfaceDomain) are built in. A new kind (mesh, contour, ...) is a SurfaceDomain subclass in its own files, a
 // maker function, and one line in DomainRegistry.cxx's list; the optimizer and the schedule do
 // not change. Library users who build domains in memory do not need the registry at all.
 #include <memory>
@@ -29,6 +29,10 @@ struct DomainType {
   int (*dimensionOf)(const std::string& path);
   std::shared_ptr<SurfaceDomain<2>> (*make2)(const DomainSource& source);
   std::shared_ptr<SurfaceDomain<3>> (*make3)(const DomainSource& source);
+  /// File extensions (lower case, with the dot) that only this type reads. An input with one of
+  /// them is of this type whatever <domain_type> says, so one run can mix types (domain 0 an
+  /// image, domain 1 a mesh); other extensions (.vtk: images and meshes) take <domain_type>.
+  std::vector<std::string> extensions = {};
 };
 
 /// Every registered type, in registration order.
@@ -38,7 +42,14 @@ const DomainType* findDomainType(const std::string& name);
 /// "image, ..." (for messages and docs).
 std::string domainTypeNames();
 
-/// Build domain `source` of type `type` in dimension D (InvalidArgument for an unknown type).
+/// The type of input `path` when <domain_type> is `declared`: the one type whose `extensions`
+/// claim the file's extension, else `declared`.
+std::string domainTypeOf(const std::string& declared, const std::string& path);
+/// Spatial dimension of input `path` (its type's dimensionOf; InvalidArgument for an unknown type).
+int domainDimension(const std::string& declared, const std::string& path);
+
+/// Build domain `source` in dimension D, of type domainTypeOf(type, source.path)
+/// (InvalidArgument for an unknown type).
 template <unsigned D>
 std::shared_ptr<SurfaceDomain<D>> makeDomain(const std::string& type, const DomainSource& source);
 

@@ -95,6 +95,14 @@ public:
   void setConstraints(ConstraintSet<D> c) { constraints_ = std::move(c); }
   /// isInside(x) and no constraint violated.
   bool isValid(const Point& x) const { return isInside(x) && !constraints_.isViolated(x); }
+  /// Virtual particles of the boundary repulsion (dissertation Ch. 3), `out` cleared first: the
+  /// constraints' closest points (ConstraintSet::virtualParticles). Virtual: a domain with edges
+  /// of its own (an open mesh) adds its nearest boundary point.
+  virtual void virtualParticles(const Point& x, double maxDistance, std::vector<Point>& out) const {
+    constraints_.virtualParticles(x, maxDistance, out);
+  }
+  /// False when virtualParticles never returns a point (the optimizer then skips it).
+  virtual bool hasVirtualParticles() const { return !constraints_.empty(); }
 
   /// Move a surface particle by `step` (new = x + step, then projected): the step is first cut by
   /// the constraint limiter (never crossing a boundary), then by clampStep (never leaving the

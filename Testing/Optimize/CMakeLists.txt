@@ -44,3 +44,12 @@ pssm_add_gtest(NAME OptimizeTimeModelRunTests
   SOURCES TimeModelRunTest.cxx
   LIBS pssmOptimizeTestSupport nlohmann_json::nlohmann_json
   LABEL integration)
+
+# pssm-optimize on mesh domains (issue 12): the reference hemisphere, mesh vs image cohort, mixed
+# image/mesh shapes, threads and resume, bad meshes.
+if(TARGET pssmMeshTestShapes)
+  pssm_add_gtest(NAME OptimizeMeshTests
+    SOURCES MeshDomainRunTest.cxx
+    LIBS pssmOptimizeTestSupport pssmMeshTestShapes ParticleSSM::MeshIO
+    LABEL integration)
+endif()

@@ -120,8 +120,14 @@ TEST(ExtensionPoints, ScheduleUsesTheNamedShapeModel) {
 
 TEST(ExtensionPoints, RegistriesAnswerByName) {
   ASSERT_NE(findDomainType("image"), nullptr);
-  EXPECT_EQ(findDomainType("mesh"), nullptr);
-  EXPECT_EQ(domainTypeNames().substr(0, 5), "image");
+  ASSERT_NE(findDomainType("mesh"), nullptr);
+  EXPECT_EQ(findDomainType("contour"), nullptr);
+  EXPECT_EQ(domainTypeNames(), "image, mesh");
+  // An extension only one type reads decides; others (.vtk) take the declared type.
+  EXPECT_EQ(domainTypeOf("image", "/a/b.PLY"), "mesh");
+  EXPECT_EQ(domainTypeOf("mesh", "/a/b.nii.gz"), "image");
+  EXPECT_EQ(domainTypeOf("mesh", "/a/b.vtk"), "mesh");
+  EXPECT_EQ(domainTypeOf("image", "/a/b.vtk"), "image");
   EXPECT_EQ(shapeModelType("mean").make({}, 4)->name(), "mean");
   EXPECT_EQ(shapeModelNames(), "mean, regression, mixed_effects");
   try {

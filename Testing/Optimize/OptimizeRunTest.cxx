@@ -31,23 +31,12 @@ std::vector<std::string> makeEllipsoids(const std::string& dir, int n) {
   return files;
 }
 
-std::string xmlFor(const std::vector<std::string>& inputs, const std::string& extra) {
-  std::string s = "<?xml version=\"1.0\" ?>\n<inputs>\n";
-  for (const auto& f : inputs) s += fs::path(f).filename().string() + "\n";
-  return s + "</inputs>\n<output_dir>out</output_dir>\n" + extra;
-}
-
-const std::string kSmall =
-    "<number_of_particles>100</number_of_particles>\n<iterations_per_split>6</iterations_per_split>\n"
-    "<optimization_iterations>12</optimization_iterations>\n<starting_regularization>10</starting_regularization>\n"
-    "<ending_regularization>0.1</ending_regularization>\n<procrustes_interval>2</procrustes_interval>\n"
-    "<checkpointing_interval>5</checkpointing_interval>\n<save_init_splits>0</save_init_splits>\n";
 }  // namespace
 
 TEST(OptimizeRun, HundredParticlesOnTheSurfaceWithAllOutputs) {
   const std::string dir = freshDirectory("hundred");
   const auto inputs = makeEllipsoids(dir, 4);
-  const RunSummary s = runXml(dir, xmlFor(inputs, kSmall));
+  const RunSummary s = runXml(dir, inputsXml(inputs, kSmallSchedule));
   EXPECT_EQ(s.particles, std::vector<int>{100});
   EXPECT_EQ(s.phases.size(), 8u);  // 7 split rounds (1->2->...->64->100) + optimize
   for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -87,7 +76,7 @@ TEST(OptimizeRun, HundredParticlesOnTheSurfaceWithAllOutputs) {
 TEST(OptimizeRun, ByteIdenticalForOneAndTwoThreads) {
   const std::string dir = freshDirectory("threads");
   const auto inputs = makeEllipsoids(dir, 4);
-  const std::string xml = xmlFor(inputs, kSmall);
+  const std::string xml = inputsXml(inputs, kSmallSchedule);
   setThreadCount(1);
   runXml(dir, xml);
   std::vector<std::string> one;
@@ -104,7 +93,7 @@ TEST(OptimizeRun, ByteIdenticalForOneAndTwoThreads) {
 TEST(OptimizeRun, ResumeEndsInTheSameFiles) {
   const std::string dir = freshDirectory("resume");
   const auto inputs = makeEllipsoids(dir, 4);
-  const std::string xml = xmlFor(inputs, kSmall);
+  const std::string xml = inputsXml(inputs, kSmallSchedule);
   runXml(dir, xml);
   std::vector<std::string> ref;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -140,11 +129,11 @@ TEST(OptimizeRun, CuttingPlaneAndSphereKeepEveryParticleOnTheAllowedSide) {
     writeAnalyticDT<3>(inputs.back(), 32, 1.0, [&](const PointD<3>& x) { return x.norm() - r; });
   }
   // plane z >= 2 (points (0,0,2), (1,0,2), (0,1,2): normal +z); sphere of radius 4 around (0,0,r): keep outside
-  std::string extra = kSmall + "<num_planes_per_input>1 1 1</num_planes_per_input>\n<cutting_planes>\n";
+  std::string extra = kSmallSchedule + "<num_planes_per_input>1 1 1</num_planes_per_input>\n<cutting_planes>\n";
   for (int i = 0; i < 3; ++i) extra += "0 0 2 1 0 2 0 1 2\n";
   extra += "</cutting_planes>\n<spheres_per_domain>1 1 1</spheres_per_domain>\n<sphere_radii>4 4 4</sphere_radii>\n"
            "<sphere_centers>0 0 9 0 0 10 0 0 11</sphere_centers>\n";
-  runXml(dir, xmlFor(inputs, extra));
+  runXml(dir, inputsXml(inputs, extra));
   for (int i = 0; i < 3; ++i) {
     const PointMatrix p = readParticles(dir + "/out/sph" + std::to_string(i) + "_local.particles");
     ASSERT_EQ(p.rows(), 100);
@@ -166,7 +155,7 @@ TEST(OptimizeRun, InitializeOnlyAndPointFilesRestart) {
   const std::string dir = freshDirectory("init");
   const auto inputs = makeEllipsoids(dir, 3);
   const std::string path = dir + "/params.xml";
-  std::ofstream(path) << xmlFor(inputs, kSmall + "<output_points_prefix>v14/pts</output_points_prefix>\n");
+  std::ofstream(path) << inputsXml(inputs, kSmallSchedule + "<output_points_prefix>v14/pts</output_points_prefix>\n");
   const Parameters p = parseParameterFile(path, optimizeParameterTable());
   RunOptions o;
   o.initializeOnly = true;
@@ -181,10 +170,10 @@ TEST(OptimizeRun, InitializeOnlyAndPointFilesRestart) {
   EXPECT_EQ(readFileBytes(dir + "/out/v14/pts.2.lpts"), readFileBytes(dir + "/out/ell2_local.particles"));
   EXPECT_EQ(readFileBytes(dir + "/out/v14/pts.2.wpts"), readFileBytes(dir + "/out/ell2_world.particles"));
   // optimize only (processing_mode -2) from those points
-  std::string extra = kSmall + "<processing_mode>-2</processing_mode>\n<point_files>\n";
+  std::string extra = kSmallSchedule + "<processing_mode>-2</processing_mode>\n<point_files>\n";
   for (int i = 0; i < 3; ++i) extra += "out/ell" + std::to_string(i) + "_local.particles\n";
   extra += "</point_files>\n";
-  std::string xml = xmlFor(inputs, extra);
+  std::string xml = inputsXml(inputs, extra);
   xml.replace(xml.find("<output_dir>out"), 15, "<output_dir>out2");
   const RunSummary s2 = runXml(dir, xml);
   ASSERT_EQ(s2.phases.size(), 1u);
@@ -213,7 +202,7 @@ TEST(OptimizeCli, BadParameterFileExitsWith2NamingFileAndLine) {
 TEST(OptimizeCli, OutOfRangeFixedLandmarkExitsWith2) {
   const std::string dir = freshDirectory("cli-index");
   const auto inputs = makeEllipsoids(dir, 2);
-  std::ofstream(dir + "/p.xml") << xmlFor(inputs, kSmall + "<fixed_landmarks>1 40</fixed_landmarks>\n");
+  std::ofstream(dir + "/p.xml") << inputsXml(inputs, kSmallSchedule + "<fixed_landmarks>1 40</fixed_landmarks>\n");
   const std::string cmd = std::string(PSSM_TOOL_DIR) + "/pssm-optimize --quiet " + dir + "/p.xml 2> " + dir + "/err.txt";
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc));
@@ -225,7 +214,7 @@ TEST(OptimizeCli, OutOfRangeFixedLandmarkExitsWith2) {
 TEST(OptimizeCli, InitializeRunsTheSplitsOnly) {
   const std::string dir = freshDirectory("cli-init");
   const auto inputs = makeEllipsoids(dir, 2);
-  std::ofstream(dir + "/p.xml") << xmlFor(inputs, kSmall);
+  std::ofstream(dir + "/p.xml") << inputsXml(inputs, kSmallSchedule);
   const std::string cmd = std::string(PSSM_TOOL_DIR) + "/pssm-initialize --quiet " + dir + "/p.xml";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_EQ(readParticles(dir + "/out/ell1_world.particles").rows(), 100);

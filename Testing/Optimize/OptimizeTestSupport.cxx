@@ -125,6 +125,18 @@ RunSummary runParameterFile(const std::string& path, RunOptions options) {
   return runOptimization(optimizeSettingsFrom(p), p, options);
 }
 
+std::string inputsXml(const std::vector<std::string>& inputs, const std::string& extra) {
+  std::string s = "<?xml version=\"1.0\" ?>\n<inputs>\n";
+  for (const auto& f : inputs) s += std::filesystem::path(f).filename().string() + "\n";
+  return s + "</inputs>\n<output_dir>out</output_dir>\n" + extra;
+}
+
+const std::string kSmallSchedule =
+    "<number_of_particles>100</number_of_particles>\n<iterations_per_split>6</iterations_per_split>\n"
+    "<optimization_iterations>12</optimization_iterations>\n<starting_regularization>10</starting_regularization>\n"
+    "<ending_regularization>0.1</ending_regularization>\n<procrustes_interval>2</procrustes_interval>\n"
+    "<checkpointing_interval>5</checkpointing_interval>\n<save_init_splits>0</save_init_splits>\n";
+
 RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions options) {
   const std::string path = dir + "/params.xml";
   std::ofstream(path) << xml;

@@ -35,6 +35,12 @@ std::vector<double> nearestNeighbourDistances(const PointMatrix& points);
 
 /// Parse the parameter file at `path` with the optimize table and run it (no progress output).
 RunSummary runParameterFile(const std::string& path, RunOptions options = {});
+/// A parameter file: <inputs> (the file names of `inputs`, relative to the file's folder),
+/// <output_dir> out, then `extra`.
+std::string inputsXml(const std::vector<std::string>& inputs, const std::string& extra);
+/// A short schedule: 100 particles, 6 iterations per split, 12 optimization iterations,
+/// regularization 10 -> 0.1, Procrustes every 2, checkpoints every 5.
+extern const std::string kSmallSchedule;
 /// Write `xml` as dir/params.xml and run it (relative paths resolve against dir).
 RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions options = {});
 

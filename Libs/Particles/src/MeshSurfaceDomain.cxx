@@ -561,9 +561,14 @@ MeshSurfaceDomain::Point MeshSurfaceDomain::firstParticle() const {
 
 std::vector<MeshSurfaceDomain::Point> MeshSurfaceDomain::surfaceSamples(std::size_t maxCount) const {
   const Impl& m = *impl_;
+  // Vertices off the boundary (particles placed on these start inside an open mesh); all
+  // vertices when no interior one is valid.
+  std::vector<char> onBoundary(std::size_t(m.mesh.numVertices()), 0);
+  for (const auto& e : m.boundaryEdges) onBoundary[std::size_t(e[0])] = onBoundary[std::size_t(e[1])] = 1;
   std::vector<int> valid;
-  for (int v = 0; v < m.mesh.numVertices(); ++v)
-    if (isValid(m.vertex(v))) valid.push_back(v);
+  for (int pass = 0; pass < 2 && valid.empty(); ++pass)
+    for (int v = 0; v < m.mesh.numVertices(); ++v)
+      if ((pass == 1 || !onBoundary[std::size_t(v)]) && isValid(m.vertex(v))) valid.push_back(v);
   const std::size_t n = valid.size(), take = std::min(n, std::max<std::size_t>(maxCount, 1));
   std::vector<Point> out;
   out.reserve(take);

@@ -93,7 +93,8 @@ public:
   /// The centroid of the face farthest along (1,1,1) (ties: lowest face index) that satisfies the
   /// constraints, preferring faces with no boundary edge.
   Point firstParticle() const override;
-  /// The vertices that satisfy the constraints (an even subsample when more than maxCount).
+  /// The vertices off the boundary that satisfy the constraints (all valid vertices when none
+  /// is off it), an even subsample when more than maxCount.
   std::vector<Point> surfaceSamples(std::size_t maxCount) const override;
   Point lowerBound() const override;
   Point upperBound() const override;

@@ -112,7 +112,8 @@ TEST(OptimizeParameters, ListLengthErrorsNameFileAndLine) {
 TEST(OptimizeParameters, UnsupportedValuesAreErrors) {
   EXPECT_NE(errorOf(kMin + "<pairwise_potential_type>1</pairwise_potential_type>").find("not implemented"),
             std::string::npos);
-  EXPECT_NE(errorOf(kMin + "<domain_type>mesh</domain_type>").find("<domain_type> 'mesh' is not a domain type (known: image)"),
+  EXPECT_NE(errorOf(kMin + "<domain_type>contour</domain_type>")
+                .find("<domain_type> 'contour' is not a domain type (known: image, mesh)"),
             std::string::npos);
   EXPECT_NE(errorOf(kMin + "<shape_model>median</shape_model>").find("<shape_model> 'median' is not a shape model (known: mean"),
             std::string::npos);

@@ -53,3 +53,12 @@ pssm_add_gtest(NAME OptimizePermuteTests
 if(PSSM_PERMUTE_MPI)
   target_compile_definitions(OptimizePermuteTests PRIVATE PSSM_PERMUTE_MPI=1)
 endif()
+
+# pssm-optimize on mesh domains (issue 12): the reference hemisphere, mesh vs image cohort, mixed
+# image/mesh shapes, threads and resume, bad meshes.
+if(TARGET pssmMeshTestShapes)
+  pssm_add_gtest(NAME OptimizeMeshTests
+    SOURCES MeshDomainRunTest.cxx
+    LIBS pssmOptimizeTestSupport pssmMeshTestShapes ParticleSSM::MeshIO
+    LABEL integration)
+endif()

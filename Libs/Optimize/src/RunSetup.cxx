@@ -82,10 +82,7 @@ void markFixedLandmarks(ParticleSystem<D>& system, const OptimizeSettings& s) {
 
 int runDimension(const OptimizeSettings& s) {
   if (s.inputs.empty()) throw InvalidArgument("no <inputs>");
-  const DomainType* type = findDomainType(s.domainType);
-  if (!type)
-    throw InvalidArgument("<domain_type> '" + s.domainType + "' is not a domain type (known: " + domainTypeNames() + ")");
-  const int dim = type->dimensionOf(s.inputs.front());
+  const int dim = domainDimension(s.domainType, s.inputs.front());
   if (dim != 2 && dim != 3)
     throw InvalidArgument(s.inputs.front() + ": " + std::to_string(dim) + "D input; domains must be 2D or 3D");
   return dim;

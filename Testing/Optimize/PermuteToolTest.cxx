@@ -267,9 +267,16 @@ TEST(PermuteTool, BadInputExitsWith2) {
   check(c.xml + " --test regression --permutations 0 --output-dir " + c.dir + "/x", "--permutations must be >= 1, got 0");
   check(c.xml + " --test regression --shard 3/2 --output-dir " + c.dir + "/x", "--shard '3/2': expected i/K");
   check(c.xml + " --test random-effects --output-dir " + c.dir + "/x", "test needs the mixed_effects shape model");
-  // another configuration in the same directory is refused, not mixed in
+  // more permutations extend a finished run (P is not part of the configuration) ...
   ASSERT_EQ(run(permute(c.xml + " --test regression --permutations 1 --output-dir " + c.dir + "/y")), 0);
-  check(c.xml + " --test regression --permutations 2 --output-dir " + c.dir + "/y", "was written by another configuration");
+  ASSERT_EQ(run(permute(c.xml + " --test regression --permutations 2 --output-dir " + c.dir + "/y")), 0);
+  const json timing = json::parse(readFileBytes(c.dir + "/y/permute_timing.json"));
+  EXPECT_EQ(timing.at("reused"), 2);
+  EXPECT_EQ(timing.at("computed"), 1);
+  EXPECT_EQ(json::parse(readFileBytes(c.dir + "/y/permutation_test.json")).at("permutations"), 2);
+  // ... but another configuration in the same directory is refused, not mixed in
+  check(c.xml + " --test regression --modes 1 --permutations 2 --output-dir " + c.dir + "/y",
+        "was written by another configuration");
   check("merge " + c.dir + "/nothing --output-dir " + c.dir + "/z", "not a pssm-permute output directory");
   EXPECT_FALSE(fs::exists(c.dir + "/z"));
 }

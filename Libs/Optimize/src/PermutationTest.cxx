@@ -85,10 +85,11 @@ std::string pValueDefinition(PermutationTestKind kind) {
          (largerIsExtreme(kind) ? ">=" : "<=") + " the unpermuted one (relative tolerance 1e-10)";
 }
 
-/// What the permutation test is about, as a canonical string; its hash tags every file.
+/// What the permutation test is about, as a canonical string; its hash tags every file. Not P:
+/// permutation k does not depend on it, so a run can be extended to more permutations.
 std::string configurationText(const Parameters& params, const PermutationTestOptions& o) {
   std::ostringstream s;
-  s << "test=" << permutationTestName(o.test) << "\npermutations=" << o.permutations << "\nmodes=" << o.modes
+  s << "test=" << permutationTestName(o.test) << "\nmodes=" << o.modes
     << "\nseed=" << o.seed << "\ngroups=";
   for (const auto& g : o.groups) s << g << '\x1f';
   s << "\nparameters=" << params.toXml();
@@ -322,8 +323,8 @@ bool PermutationRunner<D>::havePermFile(int k) const {
   if (!fs::exists(p)) return false;
   const json j = readJsonFile(p.string());
   if (j.value("configuration", std::string()) != config_)
-    throw InvalidArgument(p.string() + " was written by another configuration (parameters, test, permutations, modes, "
-                          "seed or groups differ): use another --output-dir");
+    throw InvalidArgument(p.string() + " was written by another configuration (parameters, test, modes, seed or "
+                          "groups differ): use another --output-dir");
   return true;
 }
 
@@ -446,7 +447,10 @@ void mergePermutationShards(const std::vector<std::string>& shardDirs, const std
       modes = cfg.at("modes").get<int>();
     } else if (cfg.at("configuration").get<std::string>() != config) {
       throw InvalidArgument(cfgPath.string() + ": another configuration than " + shardDirs.front() +
-                            " (parameters, test, permutations, modes, seed or groups differ)");
+                            " (parameters, test, modes, seed or groups differ)");
+    } else if (cfg.at("permutations").get<int>() != permutations) {
+      throw InvalidArgument(cfgPath.string() + ": " + std::to_string(cfg.at("permutations").get<int>()) +
+                            " permutations, " + shardDirs.front() + " has " + std::to_string(permutations));
     }
     const fs::path pdir = fs::path(dir) / "permutations";
     if (!fs::exists(pdir)) continue;
@@ -459,6 +463,7 @@ void mergePermutationShards(const std::vector<std::string>& shardDirs, const std
       if (j.value("configuration", std::string()) != config)
         throw InvalidArgument(f.string() + ": another configuration than " + shardDirs.front());
       const int k = j.at("k").get<int>();
+      if (k > permutations) continue;  // from a run with more permutations
       auto it = byK.find(k);
       if (it != byK.end()) {
         if (it->second.at("statistics") != j.at("statistics"))

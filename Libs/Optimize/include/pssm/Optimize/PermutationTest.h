@@ -68,7 +68,9 @@ struct PermutationShardSummary {
   bool complete = false;   ///< DIR now holds every k and the result files
 };
 
-/// Compute this shard's permutations into outputDir. `settings` come from the optimize parameter
+/// Compute this shard's permutations into outputDir. Permutation files of the same configuration
+/// (parameters, test, modes, seed, groups; not P) are reused, so rerunning with a larger P extends
+/// a finished run and a smaller P takes the first P + 1 of a larger one. `settings` come from the optimize parameter
 /// file `params` (their output_dir is not used). Skips the permutations whose files are already in
 /// outputDir from the same configuration (resume); InvalidArgument when outputDir holds files of
 /// another configuration. Writes the result files when outputDir then holds every k.

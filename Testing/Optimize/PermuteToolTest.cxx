@@ -94,7 +94,11 @@ TEST(PermuteTool, RegressionPermutationsEqualColdRunsOfThePermutedInputs) {
   for (int i = 0; i < 6; ++i) {
     const std::string name = "s" + std::to_string(i) + "_local.particles";
     EXPECT_EQ(readFileBytes(c.dir + "/out/" + name), readFileBytes(c.dir + "/perm/particles/perm_000000/" + name)) << name;
+    EXPECT_EQ(readFileBytes(c.dir + "/out/" + name), readFileBytes(c.dir + "/perm/unpermuted/" + name)) << name;
   }
+  // the unpermuted model's files as pssm-optimize writes them
+  for (const std::string f : {"slope", "intercept", "regression.json"})
+    EXPECT_EQ(readFileBytes(c.dir + "/out/" + f), readFileBytes(c.dir + "/perm/unpermuted/" + f)) << f;
   // permutation 2, cold
   const json p2 = json::parse(readFileBytes(c.dir + "/perm/permutations/perm_000002.json"));
   const auto perm = p2.at("permutation").get<std::vector<int>>();
@@ -239,6 +243,7 @@ TEST(PermuteTool, GroupTrendSeparatesSlopesNotIntercepts) {
   EXPECT_LE(r["slope"]["p_value"].get<double>(), 0.2);
   EXPECT_GT(r["intercept"]["p_value"].get<double>(), 0.2);
   EXPECT_EQ(r.at("unpermuted").at("groups"), json::array({"a", "b"}));
+  EXPECT_EQ(json::parse(readFileBytes(dir + "/perm/unpermuted/mixed_effects.json")).at("subjects").size(), 6u);
   // the permuted labels are per individual (6), not per shape
   EXPECT_EQ(json::parse(readFileBytes(dir + "/perm/permutations/perm_000003.json")).at("permutation").size(), 6u);
   // no group column: exit 2 naming the file

@@ -157,6 +157,15 @@ void addInternalTags(ParameterTable& t) {
         "(pssm/Optimize/ShapeModelRegistry.h): 'mean', 'regression', 'mixed_effects'. Not 'mean': the "
         "optimization ends in the phase 'optimize_<model>' and output_dir gets the model's files "
         "(docs/algorithms/time-models.md).");
+  t.add("mixed_effects_iterations", T::Int, "50",
+        "mixed_effects: EM iterations per coordinate at every refit (every optimization iteration); the reference "
+        "runs a fixed 50 from sigma^2 = 1, D = I. The EM dominates the cost of the mixed-effects phase "
+        "(docs/benchmarks.md, 'Time models').")
+      .range(1, 1e6);
+  t.add("mixed_effects_tolerance", T::Double, "0",
+        "mixed_effects: > 0 stops a coordinate's EM once one iteration changes sigma^2 by at most this fraction "
+        "and every D entry by at most this fraction of sqrt(D_kk D_ll); 0: always mixed_effects_iterations.")
+      .range(0, 1);
   t.add("mean_model_iterations", T::Int, "0",
         "With a shape_model other than 'mean': the first this many optimization iterations minimise the entropy of "
         "the total error (mean model, phase 'optimize'), the rest that of the model's residual (phase "
@@ -474,6 +483,8 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   o.coverageSamples = p.getInt("coverage_samples");
   o.shapeModel = p.getString("shape_model");
   o.meanModelIterations = p.getInt("mean_model_iterations");
+  o.shapeModelInput.mixedEffectsIterations = p.getInt("mixed_effects_iterations");
+  o.shapeModelInput.mixedEffectsTolerance = p.getDouble("mixed_effects_tolerance");
   if (p.given("covariates_file")) {
     // the same resolution as explanatory_variable / timepts_per_subject, from the file's columns
     const ExplanatoryColumn e = covariatesTimeModel(p);
@@ -664,6 +675,8 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
     else x.integer("timepts_per_subject", 1);
   }
   x.integer("mean_model_iterations", o.meanModelIterations);
+  x.integer("mixed_effects_iterations", o.shapeModelInput.mixedEffectsIterations);
+  x.num("mixed_effects_tolerance", o.shapeModelInput.mixedEffectsTolerance);
   x.integer("early_stop_patience", o.earlyStopPatience);
   x.integer("procrustes_minimum_points", o.procrustesMinimumPoints);
   x.num("procrustes_tolerance", o.procrustesTolerance);

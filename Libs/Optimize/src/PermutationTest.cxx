@@ -18,7 +18,9 @@
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Logger.h"
 #include "pssm/Common/Progress.h"
+#include "pssm/Common/FileNames.h"
 #include "pssm/Optimize/Schedule.h"
+#include "pssm/Optimize/TimeModelOutputs.h"
 #include "pssm/Optimize/TimeShapeModels.h"
 #include "pssm/Statistics/Hotelling.h"
 #include "pssm/Statistics/ModeRegression.h"
@@ -284,6 +286,18 @@ Statistics PermutationRunner<D>::compute(int k, std::vector<int>& permutation) {
     detail::writeParticleFiles<D>(*system_, s_.inputs, (fs::path(dir_) / "particles" / fs::path(permFileName(k)).stem()).string(), "");
   const FittedShapeModel fit = schedule.fitShapeModel();
   const double unit = schedule.shapeSpaceUnit();
+  if (k == 0) {  // the model of the data as given, as pssm-optimize would write it
+    const std::string out = (fs::path(dir_) / "unpermuted").string();
+    std::vector<std::string> local, world;
+    detail::writeParticleFiles<D>(*system_, s_.inputs, out, "", &local, &world);
+    TimeModelOutputInfo info;
+    info.outputDir = out;
+    for (int sh = 0; sh < N; ++sh) info.shapeNames.push_back(subjectStem(s_.inputs[std::size_t(system_->domainIndex(sh, 0))]));
+    for (int d = 0; d < system_->domainsPerShape(); ++d) info.particlesPerDomain.push_back(system_->numParticles(d));
+    info.dimension = int(D);
+    info.unit = unit;
+    writeTimeModelOutputs(fit, info);
+  }
   if (o_.test == PermutationTestKind::Regression) {
     Vector t(N);
     for (int n = 0; n < N; ++n) t(n) = ok.shapeModelInput.explanatory[std::size_t(n)];

@@ -26,7 +26,10 @@ std::shared_ptr<ShapeModel> makeMixedEffects(const ShapeModelInput& in, int shap
   if (in.subjects.size() != std::size_t(t.size()))
     throw InvalidArgument("<shape_model> mixed_effects needs a subject per shape (<timepts_per_subject>): " +
                           std::to_string(in.subjects.size()) + " for " + std::to_string(t.size()) + " shapes");
-  return std::make_shared<MixedEffectsShapeModel>(t, in.subjects);
+  MixedEffectsOptions o;
+  o.iterations = in.mixedEffectsIterations;
+  o.tolerance = in.mixedEffectsTolerance;
+  return std::make_shared<MixedEffectsShapeModel>(t, in.subjects, o);
 }
 }  // namespace
 

@@ -6,6 +6,7 @@
 //   pssm-bench-optimize point <shapes> <particles> <iterations>
 //   pssm-bench-optimize timemodels [shapes] [particles] [iterations]
 //                                                   mean vs regression vs mixed-effects iteration cost
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -112,7 +113,10 @@ int timeModels(int shapes, int particles, int iterations) {
   std::printf("threads %d, %d shapes x %d particles, %d iterations\n%-14s %10s %10s %8s\n", threadCount(), shapes,
               particles, iterations, "model", "wall_ms/it", "cpu_ms/it", "ratio");
   double meanCpu = 0;
-  for (const std::string model : {"mean", "regression", "mixed_effects"}) {
+  const std::vector<std::pair<std::string, int>> runs = {
+      {"mean", 0}, {"regression", 0}, {"mixed_effects", 50}, {"mixed_effects", 20}, {"mixed_effects", 10}};
+  for (const auto& [model, emIterations] : runs) {
+    input.mixedEffectsIterations = std::max(emIterations, 1);
     ps.setAllLocalPositions(start, /*project=*/false);
     for (int s = 0; s < shapes; ++s) ps.setProcrustesTransform(s, TransformD<3>::Identity());
     Optimizer<3>& opt = schedule.optimizer();
@@ -133,7 +137,8 @@ int timeModels(int shapes, int particles, int iterations) {
     opt.run(phase);
     const double wall = secondsSince(t0), cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     if (model == "mean") meanCpu = cpu;
-    std::printf("%-14s %10.2f %10.2f %8.3f\n", model.c_str(), 1e3 * wall / iterations, 1e3 * cpu / iterations,
+    const std::string label = emIterations > 0 ? model + " (EM " + std::to_string(emIterations) + ")" : model;
+    std::printf("%-20s %10.2f %10.2f %8.3f\n", label.c_str(), 1e3 * wall / iterations, 1e3 * cpu / iterations,
                 cpu / meanCpu);
     std::fflush(stdout);
   }

@@ -15,6 +15,10 @@ namespace pssm {
 struct ShapeModelInput {
   std::vector<double> explanatory;  ///< one covariate (e.g. age, time) per shape
   std::vector<std::string> subjects;  ///< subject id per shape (longitudinal models)
+  /// mixed_effects: EM iterations per coordinate and fit (the reference: a fixed 50), and the
+  /// tolerance that may stop them earlier (0: never; MixedEffectsOptions in TimeShapeModels.h)
+  int mixedEffectsIterations = 50;
+  double mixedEffectsTolerance = 0;
 };
 
 struct ShapeModelType {

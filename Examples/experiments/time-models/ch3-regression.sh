@@ -19,12 +19,13 @@ for p in 0.01 0.1; do
   t="$(csv_column "$d/cohort/cohort.csv" t)"
   # regression-optimized correspondences, re-optimized per permutation
   optimize_xml "$d" "$t"
-  "$BIN/pssm-permute" "$d/optimize.xml" --test regression --permutations "$P_REOPT" --modes 2 \
+  [ -f "$d/permute/permutation_test.json" ] || "$BIN/pssm-permute" "$d/optimize.xml" --test regression --permutations "$P_REOPT" --modes 2 \
       --output-dir "$d/permute" --threads "$THREADS"
   # min-entropy (mean model) correspondences: one optimization
   mkdir -p "$d/mean"
   optimize_xml "$d" ""
   sed -e 's|<output_dir>particles</output_dir>|<output_dir>mean/particles</output_dir>|' "$d/optimize.xml" > "$d/mean.xml"
+  optimize_xml "$d" "$t"  # optimize.xml stays the regression run's file
   [ -f "$d/mean/particles/torus_039_DT_world.particles" ] || "$BIN/pssm-optimize" "$d/mean.xml" --threads "$THREADS" --quiet
   # pssm-analyze on given particles: explicit (ground truth) and min-entropy
   for which in explicit mean; do

@@ -1,0 +1,8 @@
+# The time-model experiments (issue 11, docs/experiments/time-models.md) at a reduced size, as a
+# slow test that checks the dissertation's conclusions (not its exact numbers).
+if(TARGET pssm-permute AND TARGET pssm-analyze AND TARGET pssm-generate AND TARGET pssm-groom)
+  add_test(NAME Experiments.TimeModelsReachTheDissertationsConclusions
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/time-models-check.sh ${PROJECT_BINARY_DIR}/bin
+                   ${CMAKE_CURRENT_BINARY_DIR}/time-models)
+  set_tests_properties(Experiments.TimeModelsReachTheDissertationsConclusions PROPERTIES LABELS slow TIMEOUT 7200)
+endif()

@@ -62,3 +62,17 @@ if(TARGET pssmMeshTestShapes)
     LIBS pssmOptimizeTestSupport pssmMeshTestShapes ParticleSSM::MeshIO
     LABEL integration)
 endif()
+
+# Surface normals (issue 12 item 3): sphere maps, Karcher mean, attribute and log-map features
+# against finite differences on DT and mesh domains, the block-sum term; and a run with the
+# normal entropy on and off (docs/algorithms/normal-entropy.md).
+if(TARGET pssmMeshTestShapes)
+  pssm_add_gtest(NAME OptimizeNormalTests
+    SOURCES NormalEntropyTest.cxx
+    LIBS ParticleSSM::Optimize ParticleSSM::Mesh pssmMeshTestShapes
+    LABEL unit)
+endif()
+pssm_add_gtest(NAME OptimizeNormalRunTests
+  SOURCES NormalEntropyRunTest.cxx
+  LIBS pssmOptimizeTestSupport
+  LABEL integration)

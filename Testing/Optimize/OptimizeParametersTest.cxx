@@ -199,6 +199,13 @@ TEST(OptimizeDefaults, EveryTagRoundTripsThroughTheSettings) {
   s.planes = {{}, {PlaneSpec{Vector3(1, 2, 3), Vector3(0, 0, 1)}}, {}, {}};
   s.spheres = {{SphereSpec{Vector3(0.5, 0, 0), -2.5}}, {}, {}, {}};
   s.fixedLandmarks = {{0, 3}, {2, 1}};
+  s.meshBasedAttributes = true;
+  s.useXyz = {false, true};
+  s.useNormals = {true, true};
+  s.attributesPerDomain = {0, 0};
+  s.attributeScales = {10, 10, 10, 1, 1, 1, 2.5, 2.5, 2.5};
+  s.schedule.normalEntropy = 0.75;
+  s.schedule.normalEntropyScale = 4;
   const std::string xml = optimizeParametersXml(s);
   const OptimizeSettings r = optimizeSettingsFrom(parse(xml));
   OptimizeSettings expect = s;
@@ -294,4 +301,35 @@ TEST(OptimizeParameters, ExplanatoryVariableChoosesTheTimeModel) {
             std::string::npos);
   // written back and read again: the same model and data
   EXPECT_EQ(optimizeParametersXml(optimizeSettingsFrom(parse(optimizeParametersXml(m)))), optimizeParametersXml(m));
+}
+
+// The reference's attribute tags (issue 12 item 3): acted on, with their counts checked at the tag.
+TEST(OptimizeParameters, AttributeTagsAreReadAndTheirCountsChecked) {
+  const OptimizeSettings s = optimizeSettingsFrom(
+      parse(kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n<use_xyz>0</use_xyz>\n<use_normals>1</use_normals>\n"
+                   "<attribute_scales>1.0 2.0 3.0</attribute_scales>\n"));
+  EXPECT_TRUE(s.meshBasedAttributes);
+  EXPECT_EQ(s.useNormals, std::vector<bool>{true});
+  EXPECT_EQ(s.useXyz, std::vector<bool>{false});
+  EXPECT_EQ(s.attributeScales, (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(s.schedule.normalEntropy, 0.0);  // off by default
+  EXPECT_EQ(s.schedule.normalEntropyScale, 10.0);
+  const std::string few = errorOf(kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n<use_normals>1</use_normals>\n"
+                                         "\n<attribute_scales>1 1 1 1</attribute_scales>\n");
+  EXPECT_NE(few.find("p.xml:7"), std::string::npos) << few;
+  EXPECT_NE(few.find("<attribute_scales> has 4 numbers; the attributes need 3"), std::string::npos) << few;
+  EXPECT_NE(errorOf(kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n<use_normals>1 0</use_normals>\n"
+                           "<attribute_scales>1 1 1</attribute_scales>\n")
+                .find("<use_normals> has 2 entries but <domains_per_shape> is 1"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n").find("no attribute is on"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n<use_normals>1</use_normals>\n"
+                           "<attributes_per_domain>2</attributes_per_domain>\n<attribute_scales>1 1 1 1 1</attribute_scales>\n")
+                .find("not supported"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kMin + "<use_normals>yes</use_normals>\n").find("use_normals"), std::string::npos);
+  EXPECT_NE(errorOf(kMin + "<normal_entropy>-1</normal_entropy>\n").find("normal_entropy"), std::string::npos);
+  // without mesh_based_attributes the lists are read but not checked (v5.2 reads them only then)
+  EXPECT_EQ(errorOf(kMin + "<use_normals>1</use_normals>\n"), "");
 }

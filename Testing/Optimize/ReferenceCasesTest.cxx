@@ -89,3 +89,18 @@ TEST(ReferenceCases, CuttingPlaneXmlZeroParticlesOnTheWrongSide) {
 TEST(ReferenceCases, SphereConstraintXmlZeroParticlesOnTheWrongSide) {
   expectConstraintsHold(prepare("ref-sphere-constraint", kData + "/xml/sphere_constraint/sphere_constraint.xml", true));
 }
+
+// The reference's use_normals case (notes §6.1): mesh_based_attributes 1, use_xyz 0, use_normals 1,
+// attribute scales 1: the correspondence term sees only the world unit normals. Its bar:
+// lambda_1 > 2500 (the spheres' sizes 10..40, Procrustes scaling off) and lambda_2 < 300 (the
+// particles agree in direction across the spheres).
+TEST(ReferenceCases, UseNormalsXmlEigenvaluesAboveAndBelowTheReferenceBar) {
+  const std::string xml = prepare("ref-use-normals", kData + "/xml/use_normals/use_normals.xml");
+  const RunSummary s = run(xml);
+  ASSERT_EQ(s.worldFiles.size(), 4u);
+  const Vector ev = pcaEigenvalues(s.worldFiles);
+  std::cout << "[measure] use_normals.xml PCA eigenvalues lambda_1 " << ev[0] << " (bar > 2500), lambda_2 " << ev[1]
+            << " (bar < 300)\n";
+  EXPECT_GT(ev[0], 2500.0);
+  EXPECT_LT(ev[1], 300.0);
+}

@@ -39,11 +39,23 @@ void addIoTags(ParameterTable& t) {
   t.add("output_points_prefix", T::String, "",
         "v1.4: when set, also write <prefix>.<i>.lpts and <prefix>.<i>.wpts (local/world) per domain.");
   t.add("random_seed", T::Int, "1", "Seed of the split directions (std::mt19937_64).").atLeast(0);
-  t.addIgnored("mesh_based_attributes", T::Bool, "Normals/mesh features as correspondence attributes.");
-  t.addIgnored("use_xyz", T::BoolList, "Per domain: positions as attributes (with mesh_based_attributes).");
-  t.addIgnored("use_normals", T::BoolList, "Per domain: surface normals as attributes.");
-  t.addIgnored("attributes_per_domain", T::IntList, "Mesh feature count per domain.");
-  t.addIgnored("attribute_scales", T::DoubleList, "Scales of the attributes.");
+  t.add("mesh_based_attributes", T::Bool, "0",
+        "1: the correspondence term measures the attributes use_xyz / use_normals (scaled by attribute_scales) "
+        "instead of the positions: one ensemble entropy of the stacked [s * world xyz, s * world unit normal] "
+        "per particle (the reference's general entropy; docs/algorithms/normal-entropy.md).");
+  t.addNoDefault("use_xyz", T::BoolList,
+                 "With mesh_based_attributes: per domain type, world positions are attributes (not given: off, "
+                 "v5.2).");
+  t.addNoDefault("use_normals", T::BoolList,
+                 "With mesh_based_attributes: per domain type, world unit surface normals are attributes (not "
+                 "given: off).");
+  t.addNoDefault("attributes_per_domain", T::IntList,
+                 "With mesh_based_attributes: mesh feature (.fea) attributes per domain type; only 0 is supported.")
+      .atLeast(0);
+  t.addNoDefault("attribute_scales", T::DoubleList,
+                 "With mesh_based_attributes: one scale per attribute component, domain type by domain type: 3 for "
+                 "xyz (2 in 2D) when use_xyz, then 3 (2) for the normal when use_normals, then attributes_per_domain.")
+      .atLeast(0);
   t.addIgnored("mesh_files", T::PathList, "Meshes for mesh features.");
   t.addIgnored("attribute_files", T::PathList, "Mesh feature files (.fea).");
   t.addIgnored("attribute_grad_files", T::PathList, "Mesh feature gradients.");
@@ -163,6 +175,15 @@ void addInternalTags(ParameterTable& t) {
         "'optimize_<model>'), on one regularization schedule. 0: the reference's schedule (the split rounds are "
         "the mean-model stage).")
       .range(0, 1e9);
+  t.add("normal_entropy", T::Double, "0",
+        "Weight of the surface-normal entropy (dissertation Ch. 5): every phase adds this times the entropy (mean "
+        "energy during initialization) of the log maps of each particle's normals at their Frechet mean on the "
+        "sphere, a separate term beside the position term; 0: off (docs/algorithms/normal-entropy.md).")
+      .range(0, 1e6);
+  t.add("normal_entropy_scale", T::Double, "10",
+        "Feature units per radian of the normal log maps of normal_entropy (10: a 0.1 rad spread has the variance "
+        "1 that ending_regularization 1 floors).")
+      .range(1e-6, 1e6);
   t.add("early_stop_patience", T::Int, "10",
         "A phase stops early once init_criterion/opt_criterion held for more than this many consecutive iterations.")
       .range(0, 1e9);
@@ -308,6 +329,45 @@ long sumOf(const Parameters& p, const std::string& key) {
   return std::accumulate(v.begin(), v.end(), 0L);
 }
 
+// mesh_based_attributes: the per-domain lists have domains_per_shape entries and attribute_scales
+// one number per attribute component (3 per xyz and normal, or 2 per in a 2D run).
+// Per domain type: how many D-vectors (xyz, normal) are attributes.
+std::vector<int> attributeCounts(const Parameters& p, size_t dps) {
+  std::vector<int> c(dps, 0);
+  for (const char* key : {"use_xyz", "use_normals"})
+    if (p.has(key)) {
+      const auto v = p.getBoolList(key);
+      for (size_t d = 0; d < dps && d < v.size(); ++d) c[d] += v[d] ? 1 : 0;
+    }
+  return c;
+}
+
+void checkAttributes(const Parameters& p, size_t dps, std::vector<ParseIssue>& out) {
+  for (const char* key : {"use_xyz", "use_normals", "attributes_per_domain"})
+    if (p.has(key) && listSize(p, key) != dps)
+      out.push_back(p.issue(key, std::string("<") + key + "> has " + std::to_string(listSize(p, key)) +
+                                     " entries but <domains_per_shape> is " + std::to_string(dps)));
+  if (!out.empty()) return;
+  if (sumOf(p, "attributes_per_domain") > 0) {
+    out.push_back(p.issue("attributes_per_domain",
+                          "<attributes_per_domain>: mesh feature attributes (.fea files) are not supported; use 0"));
+    return;
+  }
+  const std::vector<int> counts = attributeCounts(p, dps);
+  const long vectors = std::accumulate(counts.begin(), counts.end(), 0L);
+  if (vectors == 0) {
+    out.push_back(p.issue("mesh_based_attributes",
+                          "<mesh_based_attributes> 1 but no attribute is on (<use_xyz>, <use_normals>)"));
+    return;
+  }
+  const long n = long(listSize(p, "attribute_scales"));
+  if (n != 3 * vectors && n != 2 * vectors)
+    out.push_back(p.issue(p.has("attribute_scales") ? "attribute_scales" : "mesh_based_attributes",
+                          "<attribute_scales> has " + std::to_string(n) + " numbers; the attributes need " +
+                              std::to_string(3 * vectors) + " (" + std::to_string(2 * vectors) +
+                              " in 2D): per domain type 3 (2) for use_xyz, then 3 (2) for use_normals"));
+}
+
 void checkLists(const Parameters& p, std::vector<ParseIssue>& out) {
   const size_t dps = size_t(p.getInt("domains_per_shape"));
   const size_t nIn = listSize(p, "inputs");
@@ -353,6 +413,7 @@ void checkLists(const Parameters& p, std::vector<ParseIssue>& out) {
   if (p.given("timepts_per_subject") && nIn % dps == 0 && (nIn / dps) % size_t(p.getInt("timepts_per_subject")) != 0)
     out.push_back(p.issue("timepts_per_subject", "<timepts_per_subject> " + std::to_string(p.getInt("timepts_per_subject")) +
                                                      " does not divide the " + std::to_string(nIn / dps) + " shapes"));
+  if (p.getBool("mesh_based_attributes")) checkAttributes(p, dps, out);
   if (p.has("fixed_landmarks")) {
     auto v = p.getIntList("fixed_landmarks");
     if (v.size() % 2) out.push_back(p.issue("fixed_landmarks", "<fixed_landmarks> needs pairs 'domain particle'"));
@@ -474,6 +535,8 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   o.coverageSamples = p.getInt("coverage_samples");
   o.shapeModel = p.getString("shape_model");
   o.meanModelIterations = p.getInt("mean_model_iterations");
+  o.normalEntropy = p.getDouble("normal_entropy");
+  o.normalEntropyScale = p.getDouble("normal_entropy_scale");
   if (p.given("covariates_file")) {
     // the same resolution as explanatory_variable / timepts_per_subject, from the file's columns
     const ExplanatoryColumn e = covariatesTimeModel(p);
@@ -537,6 +600,11 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
     for (size_t i = 0; i + 1 < v.size(); i += 2) s.fixedLandmarks.emplace_back(v[i], v[i + 1]);
   }
   if (p.has("fixed_domains")) s.fixedDomains = p.getIntList("fixed_domains");
+  s.meshBasedAttributes = p.getBool("mesh_based_attributes");
+  if (p.has("use_xyz")) s.useXyz = p.getBoolList("use_xyz");
+  if (p.has("use_normals")) s.useNormals = p.getBoolList("use_normals");
+  if (p.has("attributes_per_domain")) s.attributesPerDomain = p.getIntList("attributes_per_domain");
+  if (p.has("attribute_scales")) s.attributeScales = p.getDoubleList("attribute_scales");
   return s;
 }
 
@@ -652,6 +720,11 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
     x.list("fixed_landmarks", v);
   }
   if (!s.fixedDomains.empty()) x.list("fixed_domains", s.fixedDomains);
+  x.flag("mesh_based_attributes", s.meshBasedAttributes);
+  if (!s.useXyz.empty()) x.list("use_xyz", std::vector<int>(s.useXyz.begin(), s.useXyz.end()));
+  if (!s.useNormals.empty()) x.list("use_normals", std::vector<int>(s.useNormals.begin(), s.useNormals.end()));
+  if (!s.attributesPerDomain.empty()) x.list("attributes_per_domain", s.attributesPerDomain);
+  if (!s.attributeScales.empty()) x.list("attribute_scales", s.attributeScales);
   // ParticleSSM's own options
   x.tag("shape_model", o.shapeModel);
   if (!o.shapeModelInput.explanatory.empty()) x.list("explanatory_variable", o.shapeModelInput.explanatory);
@@ -664,6 +737,8 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
     else x.integer("timepts_per_subject", 1);
   }
   x.integer("mean_model_iterations", o.meanModelIterations);
+  x.num("normal_entropy", o.normalEntropy);
+  x.num("normal_entropy_scale", o.normalEntropyScale);
   x.integer("early_stop_patience", o.earlyStopPatience);
   x.integer("procrustes_minimum_points", o.procrustesMinimumPoints);
   x.num("procrustes_tolerance", o.procrustesTolerance);

@@ -65,6 +65,36 @@ ScheduleOptions scheduleOptionsOf(const OptimizeSettings& s) {
   return so;
 }
 
+template <unsigned D>
+typename FeatureShapeMatrix<D>::FeatureList attributeFeatures(const OptimizeSettings& s) {
+  typename FeatureShapeMatrix<D>::FeatureList out;
+  if (!s.meshBasedAttributes) return out;
+  const int dps = s.domainsPerShape;
+  auto on = [](const std::vector<bool>& v, int d) { return std::size_t(d) < v.size() && v[std::size_t(d)]; };
+  std::vector<Vector> xyz(std::size_t(dps), Vector::Zero(int(D))), nrm = xyz;
+  bool anyXyz = false, anyNormal = false;
+  std::size_t at = 0, need = 0;
+  for (int d = 0; d < dps; ++d) need += D * (std::size_t(on(s.useXyz, d)) + std::size_t(on(s.useNormals, d)));
+  if (s.attributeScales.size() != need)
+    throw InvalidArgument(s.parameterFile + ": <attribute_scales> has " + std::to_string(s.attributeScales.size()) +
+                          " numbers; the attributes of this " + std::to_string(D) + "D run need " +
+                          std::to_string(need) + " (" + std::to_string(D) + " per use_xyz and per use_normals)");
+  for (int d = 0; d < dps; ++d) {
+    if (on(s.useXyz, d)) {
+      anyXyz = true;
+      for (unsigned k = 0; k < D; ++k) xyz[std::size_t(d)][k] = s.attributeScales[at++];
+    }
+    if (on(s.useNormals, d)) {
+      anyNormal = true;
+      for (unsigned k = 0; k < D; ++k) nrm[std::size_t(d)][k] = s.attributeScales[at++];
+    }
+  }
+  if (anyXyz) out.push_back(std::make_shared<DomainScaledFeature<D>>(std::make_shared<PositionFeature<D>>(1.0), xyz));
+  if (anyNormal) out.push_back(std::make_shared<DomainScaledFeature<D>>(std::make_shared<NormalFeature<D>>(1.0), nrm));
+  if (out.empty()) throw InvalidArgument(s.parameterFile + ": <mesh_based_attributes> 1 but no attribute is on");
+  return out;
+}
+
 std::vector<std::string> domainNames(const OptimizeSettings& s) {
   std::vector<std::string> names;
   for (const auto& in : s.inputs) names.push_back(subjectStem(in));
@@ -90,6 +120,8 @@ int runDimension(const OptimizeSettings& s) {
 
 template std::unique_ptr<ParticleSystem<2>> buildParticleSystem<2>(const OptimizeSettings&);
 template std::unique_ptr<ParticleSystem<3>> buildParticleSystem<3>(const OptimizeSettings&);
+template FeatureShapeMatrix<2>::FeatureList attributeFeatures<2>(const OptimizeSettings&);
+template FeatureShapeMatrix<3>::FeatureList attributeFeatures<3>(const OptimizeSettings&);
 template void markFixedLandmarks<2>(ParticleSystem<2>&, const OptimizeSettings&);
 template void markFixedLandmarks<3>(ParticleSystem<3>&, const OptimizeSettings&);
 

@@ -19,6 +19,13 @@ std::unique_ptr<ParticleSystem<D>> buildParticleSystem(const OptimizeSettings& s
 /// The schedule's options for these settings (given transforms are the initial alignment).
 ScheduleOptions scheduleOptionsOf(const OptimizeSettings& settings);
 
+/// The correspondence features of <mesh_based_attributes> (the reference's attributes): per
+/// domain type, scale * world position when use_xyz and scale * world unit normal when
+/// use_normals, one scale per component from <attribute_scales>; empty when the tag is off (the
+/// schedule's positions). InvalidArgument when the scales do not fit a D-dimensional run.
+template <unsigned D>
+typename FeatureShapeMatrix<D>::FeatureList attributeFeatures(const OptimizeSettings& settings);
+
 /// One name per domain for log messages: its input's stem.
 std::vector<std::string> domainNames(const OptimizeSettings& settings);
 

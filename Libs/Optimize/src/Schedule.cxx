@@ -67,6 +67,8 @@ void validateScheduleOptions(const ScheduleOptions& o, int domainsPerShape) {
   checkTag("random_seed", double(o.randomSeed));
   checkTag("coverage_samples", o.coverageSamples);
   checkTag("mean_model_iterations", o.meanModelIterations);
+  checkTag("normal_entropy", o.normalEntropy);
+  checkTag("normal_entropy_scale", o.normalEntropyScale);
   if (o.shapeModel != "mean" && o.optimizationIterations > 0 && o.meanModelIterations >= o.optimizationIterations)
     throw InvalidArgument("<mean_model_iterations> " + std::to_string(o.meanModelIterations) +
                           " leaves no optimization iteration for <shape_model> " + o.shapeModel +
@@ -125,6 +127,20 @@ PhaseSettings phaseBase(const ScheduleOptions& o, const std::string& name, int i
 }
 
 }  // namespace
+
+/// term on the first baseRows rows of each particle + weight * a term of the same kind (the
+/// ensemble entropy when term uses a regularization, else the mean energy; mean model) on the
+/// next normalRows (the normal log maps).
+static std::shared_ptr<ShapeSpaceTerm> withNormalEntropy(std::shared_ptr<ShapeSpaceTerm> term, int baseRows,
+                                                         int normalRows, double weight) {
+  if (!term) return term;
+  std::shared_ptr<ShapeSpaceTerm> normals;
+  if (term->usesRegularization()) normals = std::make_shared<EnsembleEntropyTerm>();
+  else normals = std::make_shared<MeanEnergyTerm>();
+  return std::make_shared<BlockSumTerm>(baseRows + normalRows,
+                                        std::vector<BlockSumTerm::Block>{{0, baseRows, term, 1.0},
+                                                                         {baseRows, normalRows, normals, weight}});
+}
 
 PhaseSettings initializationPhase(const ScheduleOptions& o, const std::string& name) {
   PhaseSettings p = phaseBase(o, name, o.iterationsPerSplit, o.initialRelativeWeighting, o.useShapeStatisticsInInit,
@@ -253,10 +269,16 @@ Schedule<D>::Schedule(ParticleSystem<D>& system, ScheduleOptions options, bool i
   positionFeatures_ = features.empty();
   if (features.empty()) features.push_back(std::make_shared<PositionFeature<D>>(1.0 / shapeSpaceUnit_));
   features_ = features;
+  const int baseRows = FeatureShapeMatrix<D>::rowsOf(features);
+  if (options_.normalEntropy > 0) features.push_back(std::make_shared<NormalLogMapFeature<D>>(options_.normalEntropyScale));
   optimizer_ = std::make_unique<Optimizer<D>>(system_, options_.optimizer, features);
   std::vector<int> counts;
   for (int d = 0; d < system_.domainsPerShape(); ++d) counts.push_back(system_.numParticles(d));
   phases_ = planPhases(options_, counts, initializeOnly_, system_.numShapes());  // the model sees the run's shapes
+  if (options_.normalEntropy > 0)
+    for (auto& ph : phases_)
+      ph.settings.correspondence =
+          withNormalEntropy(ph.settings.correspondence, baseRows, int(D) - 1, options_.normalEntropy);
   progress_.phaseSeconds.assign(phases_.size(), 0.0);
   progress_.phaseCoverage.assign(phases_.size(), 0.0);
   progress_.phaseCoverageMean.assign(phases_.size(), 0.0);

@@ -106,6 +106,57 @@ void MeanEnergyTerm::evaluate(const Matrix& Y, double, ShapeSpaceEvaluation& out
   out.curvature = Vector::Ones(Y.cols());
 }
 
+BlockSumTerm::BlockSumTerm(int rowsPerParticle, std::vector<Block> blocks)
+    : rowsPerParticle_(rowsPerParticle), blocks_(std::move(blocks)) {
+  if (rowsPerParticle_ < 1 || blocks_.empty()) throw InvalidArgument("BlockSumTerm: no rows or no blocks");
+  std::vector<int> used(std::size_t(rowsPerParticle_), 0);
+  for (const auto& b : blocks_) {
+    if (!b.term) throw InvalidArgument("BlockSumTerm: a block has no term");
+    if (b.offset < 0 || b.rows < 1 || b.offset + b.rows > rowsPerParticle_)
+      throw InvalidArgument("BlockSumTerm: block rows [" + std::to_string(b.offset) + ", " +
+                            std::to_string(b.offset + b.rows) + ") outside the " + std::to_string(rowsPerParticle_) +
+                            " rows per particle");
+    if (!(b.weight >= 0) || !std::isfinite(b.weight)) throw InvalidArgument("BlockSumTerm: weight must be finite and >= 0");
+    for (int r = b.offset; r < b.offset + b.rows; ++r)
+      if (used[std::size_t(r)]++) throw InvalidArgument("BlockSumTerm: blocks overlap at row " + std::to_string(r));
+  }
+}
+
+std::string BlockSumTerm::name() const {
+  std::string n;
+  for (const auto& b : blocks_) n += (n.empty() ? "" : "+") + b.term->name();
+  return n;
+}
+
+bool BlockSumTerm::usesRegularization() const {
+  for (const auto& b : blocks_)
+    if (b.term->usesRegularization()) return true;
+  return false;
+}
+
+void BlockSumTerm::evaluate(const Matrix& Y, double alpha, ShapeSpaceEvaluation& out) {
+  if (Y.rows() % rowsPerParticle_ != 0)
+    throw InvalidArgument("BlockSumTerm: " + std::to_string(Y.rows()) + " rows are not a multiple of " +
+                          std::to_string(rowsPerParticle_));
+  const Eigen::Index particles = Y.rows() / rowsPerParticle_, N = Y.cols();
+  out.energy = 0;
+  out.gradient = Matrix::Zero(Y.rows(), N);
+  out.curvature = Vector::Zero(N);
+  energies_.assign(blocks_.size(), 0.0);
+  for (std::size_t k = 0; k < blocks_.size(); ++k) {
+    const Block& b = blocks_[k];
+    sub_.resize(particles * b.rows, N);
+    for (Eigen::Index p = 0; p < particles; ++p)
+      sub_.middleRows(p * b.rows, b.rows) = Y.middleRows(p * rowsPerParticle_ + b.offset, b.rows);
+    b.term->evaluate(sub_, alpha, part_);
+    energies_[k] = part_.energy;
+    out.energy += b.weight * part_.energy;
+    for (Eigen::Index p = 0; p < particles; ++p)
+      out.gradient.middleRows(p * rowsPerParticle_ + b.offset, b.rows) = b.weight * part_.gradient.middleRows(p * b.rows, b.rows);
+    out.curvature += b.weight * part_.curvature;
+  }
+}
+
 double regularizationAt(int t, int T, int k, double start, double end) {
   if (k < 1) k = 1;
   const int lastBlock = k * ((T - 1) / k);

@@ -53,6 +53,11 @@ struct OptimizeSettings {
   std::vector<std::vector<SphereSpec>> spheres;
   std::vector<std::pair<int, int>> fixedLandmarks;  ///< (domain, particle)
   std::vector<int> fixedDomains;
+  // correspondence attributes (the reference's mesh_based_attributes; docs/algorithms/normal-entropy.md)
+  bool meshBasedAttributes = false;
+  std::vector<bool> useXyz, useNormals;   ///< per domain type (empty: off)
+  std::vector<int> attributesPerDomain;   ///< per domain type; only zeros are supported
+  std::vector<double> attributeScales;    ///< per attribute component, domain type by type
 
   int numberOfShapes() const { return domainsPerShape > 0 ? int(inputs.size()) / domainsPerShape : 0; }
   int totalDomains() const { return int(inputs.size()); }

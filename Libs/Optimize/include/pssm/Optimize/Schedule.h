@@ -58,6 +58,12 @@ struct ScheduleOptions {
   /// schedule (the split rounds are the mean-model stage; docs/algorithms/time-models.md).
   int meanModelIterations = 0;
   ShapeModelInput shapeModelInput;     ///< per-shape data of the shape model (covariates, subjects)
+  /// Weight of the surface-normal entropy H(V) (dissertation Ch. 5 eq. 5; 0: off): every phase's
+  /// correspondence term becomes E(features) + normalEntropy * E(log maps of the normals at their
+  /// per-particle Frechet mean), the second a term of the same kind (mean energy or ensemble
+  /// entropy, mean model) on NormalLogMapFeature rows. docs/algorithms/normal-entropy.md.
+  double normalEntropy = 0.0;
+  double normalEntropyScale = 10.0;    ///< feature units per radian of those log maps
   OptimizerOptions optimizer;
 };
 

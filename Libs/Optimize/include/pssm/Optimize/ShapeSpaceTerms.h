@@ -89,6 +89,36 @@ private:
   Matrix residual_;
 };
 
+/// A sum of terms, each on its own rows of every particle's block: with rowsPerParticle rows per
+/// particle (features stacked as in FeatureShapeMatrix), block k takes rows [offset_k, offset_k +
+/// rows_k) of every particle, its term sees that sub-matrix Y_k, and
+///   E = sum_k w_k E_k(Y_k),  dE/dY = the w_k dE_k/dY_k scattered back,  h_n = sum_k w_k h_{k,n}
+/// (a curvature that bounds every block's). Dissertation Ch. 5 eq. 5: H(Z) + H(V), the position
+/// entropy and the surface-normal entropy as two entropies, not one of the stacked features.
+class BlockSumTerm final : public ShapeSpaceTerm {
+public:
+  struct Block {
+    int offset = 0, rows = 0;
+    std::shared_ptr<ShapeSpaceTerm> term;
+    double weight = 1.0;
+  };
+  /// InvalidArgument when a block has no term, leaves [0, rowsPerParticle) or overlaps another.
+  BlockSumTerm(int rowsPerParticle, std::vector<Block> blocks);
+  std::string name() const override;
+  void evaluate(const Matrix& Y, double alpha, ShapeSpaceEvaluation& out) override;
+  bool usesRegularization() const override;
+  const std::vector<Block>& blocks() const { return blocks_; }
+  /// The energy of each block (unweighted) at the last evaluate().
+  const std::vector<double>& blockEnergies() const { return energies_; }
+
+private:
+  int rowsPerParticle_;
+  std::vector<Block> blocks_;
+  std::vector<double> energies_;
+  Matrix sub_;
+  ShapeSpaceEvaluation part_;
+};
+
 /// A^T B computed in fixed column blocks of B (each block one serial Eigen product): the result
 /// does not depend on the thread count. A: r x p, B: r x q -> p x q.
 Matrix deterministicTransposeProduct(const Matrix& A, const Matrix& B);

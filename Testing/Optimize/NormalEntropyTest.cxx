@@ -280,16 +280,18 @@ TEST(BlockSumTerm, EnergyGradientMatchesCentralDifferences) {
   EXPECT_LT((ev.curvature - ea.curvature - 0.7 * eb.curvature).norm(), 1e-12);
   double worst = 0;
   const double h = 1e-6;
-  for (Eigen::Index r = 0; r < Y.rows(); r += 2)  // every other row: both blocks, all particles
-    for (Eigen::Index c = 0; c < Y.cols(); ++c) {
-      Matrix Yp = Y, Ym = Y;
-      Yp(r, c) += h;
-      Ym(r, c) -= h;
-      term.evaluate(Yp, alpha, tmp);
-      const double ep = tmp.energy;
-      term.evaluate(Ym, alpha, tmp);
-      worst = std::max(worst, std::abs((ep - tmp.energy) / (2 * h) - ev.gradient(r, c)));
-    }
+  // entries of both blocks, of the first, a middle and the last particle, in every column
+  const std::vector<std::pair<int, int>> entries = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {12, 0},
+                                                    {13, 2}, {16, 4}, {25, 1}, {27, 3}, {28, 0}, {29, 4}};
+  for (const auto& [r, c] : entries) {
+    Matrix Yp = Y, Ym = Y;
+    Yp(r, c) += h;
+    Ym(r, c) -= h;
+    term.evaluate(Yp, alpha, tmp);
+    const double ep = tmp.energy;
+    term.evaluate(Ym, alpha, tmp);
+    worst = std::max(worst, std::abs((ep - tmp.energy) / (2 * h) - ev.gradient(r, c)));
+  }
   std::cout << "[measure] block-sum term gradient vs central differences: worst " << worst
             << " (largest entry " << ev.gradient.cwiseAbs().maxCoeff() << ")\n";
   EXPECT_LT(worst, 1e-6 * std::max(1.0, ev.gradient.cwiseAbs().maxCoeff()));

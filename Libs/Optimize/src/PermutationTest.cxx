@@ -224,7 +224,7 @@ void PermutationRunner<D>::setupShared() {
     throw InvalidArgument(s_.parameterFile + ": the " + permutationTestName(o_.test) +
                           " test needs the mixed_effects shape model (<explanatory_variable> with "
                           "<timepts_per_subject> > 1, or subjects), but the file's shape model is '" + model + "'");
-  Schedule<D> schedule(*system_, options_);
+  Schedule<D> schedule(*system_, options_, /*initializeOnly=*/false, detail::attributeFeatures<D>(s_));
   schedule.setDomainNames(detail::domainNames(s_));
   detail::markFixedLandmarks(*system_, s_);
   modelPhase_ = schedule.shapeModelPhase();
@@ -269,7 +269,7 @@ Statistics PermutationRunner<D>::compute(int k, std::vector<int>& permutation) {
   }
   system_->setAllLocalPositions(sharedPositions_, /*project=*/false);
   for (int sh = 0; sh < N; ++sh) system_->setProcrustesTransform(sh, sharedTransforms_[std::size_t(sh)]);
-  Schedule<D> schedule(*system_, ok);
+  Schedule<D> schedule(*system_, ok, /*initializeOnly=*/false, detail::attributeFeatures<D>(s_));
   schedule.setDomainNames(detail::domainNames(s_));
   schedule.setSurfaceSamples(samples_);
   // this schedule starts with the final particle counts: its plan has no split rounds, so its

@@ -169,6 +169,30 @@ TEST(TimeModelRun, MixedEffectsWritesItsFiles) {
   EXPECT_NEAR(mean, kB, 0.02 * kB);  // measured 0.8008
 }
 
+// The warm-started EM's state is checkpointed: a run stopped inside the mixed-effects phase and
+// resumed ends in the same files as the uninterrupted run (checked to fail when restore drops the state).
+TEST(TimeModelRun, MixedEffectsWarmStartResumesToTheSameFiles) {
+  const std::string dir = freshDirectory("tm-mixed-resume");
+  const auto inputs = makeGrowingSpheres(dir, 8, 32, 1.0);
+  const std::string xml = xmlFor(inputs, kRun + "<timepts_per_subject>2</timepts_per_subject>\n");
+  runXml(dir, xml);
+  std::vector<std::string> names = {"slope", "sloperand", "mixed_effects.json", "energy.csv", "sph5_world.particles"};
+  std::vector<std::string> ref;
+  for (const auto& n : names) ref.push_back(readFileBytes(dir + "/out/" + n));
+  const auto j = nlohmann::json::parse(ref[2]);
+  EXPECT_EQ(j.at("em_iterations").at(0).at(0).get<int>(), 5);  // the final fit is a warm refit
+  for (long stopAt : {44L, 50L}) {  // the split rounds take 40 iterations: inside the phase
+    fs::remove_all(dir + "/out");
+    RunOptions interrupted;
+    interrupted.stopAfterIterations = stopAt;
+    EXPECT_TRUE(runXml(dir, xml, interrupted).interrupted);
+    RunOptions resume;
+    resume.resume = true;
+    runXml(dir, xml, resume);
+    for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(ref[i], readFileBytes(dir + "/out/" + names[i])) << names[i] << " " << stopAt;
+  }
+}
+
 TEST(TimeModelRun, ExplanatoryCountMismatchExitsWith2NamingTheTag) {
   const std::string dir = freshDirectory("tm-bad");
   const auto inputs = makeGrowingSpheres(dir, 3, 32, 1.0);

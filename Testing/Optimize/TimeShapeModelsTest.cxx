@@ -537,3 +537,41 @@ TEST(MixedEffectsShapeModel, RejectsBadInputsWithClearMessages) {
   EXPECT_EQ(missed.subjects().size(), 3u);
   EXPECT_TRUE(R.allFinite());
 }
+
+// The warm start (mixed_effects_warm_iterations): refits continue the EM from the previous
+// sigma^2 and D, so on fixed data 50 cold + 20 x 5 warm iterations end nearer the ML estimate than
+// the reference's 50 cold ones; and a model given another's state() refits exactly as that one.
+TEST(MixedEffectsShapeModel, WarmStartContinuesTheEmTowardsTheMaximumAndItsStateRoundTrips) {
+  SingleThread serial;
+  const Fixture fx = loadFixture("unequal");
+  auto gapOf = [&](const MixedEffectsShapeModel& m) {
+    double gap = 0;
+    for (Eigen::Index r = 0; r < fx.Y.rows(); ++r)
+      gap = std::max(gap, std::abs(m.residualVariance()[r] - fx.fits[size_t(r)].sigma2) / fx.fits[size_t(r)].sigma2);
+    return gap;
+  };
+  MixedEffectsShapeModel cold(fx.t, fx.subjects);
+  Matrix R;
+  cold.residuals(fx.Y, R);
+  MixedEffectsOptions o;
+  o.warmIterations = 5;
+  MixedEffectsShapeModel warm(fx.t, fx.subjects, o);
+  EXPECT_TRUE(warm.state().empty());
+  warm.residuals(fx.Y, R);
+  for (int it : warm.iterationsRun()) EXPECT_EQ(it, 50);  // the first fit is the reference's
+  EXPECT_EQ(gapOf(warm), gapOf(cold));
+  for (int k = 0; k < 20; ++k) warm.residuals(fx.Y, R);
+  for (int it : warm.iterationsRun()) EXPECT_LE(it, 5);
+  std::printf("[ measured ] sigma^2 gap to ML: 50 cold %.2e, 50 cold + 20 x 5 warm %.2e\n", gapOf(cold), gapOf(warm));
+  EXPECT_LT(gapOf(warm), 0.5 * gapOf(cold));
+  // the state carries the fit: a fresh model given it refits bit for bit as the original
+  MixedEffectsShapeModel copy(fx.t, fx.subjects, o);
+  copy.setState(warm.state());
+  ASSERT_EQ(copy.state().size(), std::size_t(4 * fx.Y.rows()));
+  Matrix R1, R2;
+  warm.residuals(fx.Y, R1);
+  copy.residuals(fx.Y, R2);
+  EXPECT_EQ(R1, R2);
+  EXPECT_EQ(warm.residualVariance(), copy.residualVariance());
+  EXPECT_THROW(copy.setState({1.0, 2.0, 3.0}), InvalidArgument);
+}

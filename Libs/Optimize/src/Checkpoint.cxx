@@ -114,6 +114,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& d) {
         for (int i : d.fixedDomains) w.i64(i);
         w.i64(d.procrustesNotConverged);
         w.str(d.procrustesNotConvergedPhase);
+        w.vec(d.shapeModelState);
       },
       /*binary=*/true);
 }
@@ -169,6 +170,7 @@ CheckpointData readCheckpoint(const std::string& path) {
     d.procrustesNotConverged = long(r.i64());
     d.procrustesNotConvergedPhase = r.str();
   }
+  if (in.peek() != std::char_traits<char>::eof()) d.shapeModelState = r.vec();  // since warm-started EM
   return d;
 }
 

@@ -174,6 +174,12 @@ void addInternalTags(ParameterTable& t) {
         "runs a fixed 50 from sigma^2 = 1, D = I. The EM dominates the cost of the mixed-effects phase "
         "(docs/benchmarks.md, 'Time models').")
       .range(1, 1e6);
+  t.add("mixed_effects_warm_iterations", T::Int, "5",
+        "mixed_effects: > 0: after the first fit (mixed_effects_iterations from sigma^2 = 1, D = I), each refit "
+        "runs this many EM iterations from the previous fit's sigma^2 and D, so the EM continues across "
+        "optimization iterations towards the ML estimate at a tenth of the cost; 0: every refit starts from "
+        "sigma^2 = 1, D = I (the reference). Checkpointed.")
+      .range(0, 1e6);
   t.add("mixed_effects_tolerance", T::Double, "0",
         "mixed_effects: > 0 stops a coordinate's EM once one iteration changes sigma^2 by at most this fraction "
         "and every D entry by at most this fraction of sqrt(D_kk D_ll); 0: always mixed_effects_iterations.")
@@ -546,6 +552,7 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   o.meanModelIterations = p.getInt("mean_model_iterations");
   o.shapeModelInput.mixedEffectsIterations = p.getInt("mixed_effects_iterations");
   o.shapeModelInput.mixedEffectsTolerance = p.getDouble("mixed_effects_tolerance");
+  o.shapeModelInput.mixedEffectsWarmIterations = p.getInt("mixed_effects_warm_iterations");
   o.normalEntropy = p.getDouble("normal_entropy");
   o.normalEntropyScale = p.getDouble("normal_entropy_scale");
   if (p.given("covariates_file")) {
@@ -750,6 +757,7 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
   x.integer("mean_model_iterations", o.meanModelIterations);
   x.integer("mixed_effects_iterations", o.shapeModelInput.mixedEffectsIterations);
   x.num("mixed_effects_tolerance", o.shapeModelInput.mixedEffectsTolerance);
+  x.integer("mixed_effects_warm_iterations", o.shapeModelInput.mixedEffectsWarmIterations);
   x.num("normal_entropy", o.normalEntropy);
   x.num("normal_entropy_scale", o.normalEntropyScale);
   x.integer("early_stop_patience", o.earlyStopPatience);

@@ -101,6 +101,7 @@ CheckpointData Run<D>::snapshot() const {
   }
   c.procrustesNotConverged = pr.procrustesNotConverged;
   c.procrustesNotConvergedPhase = pr.procrustesNotConvergedPhase;
+  c.shapeModelState = schedule_->shapeModelState();
   return c;
 }
 
@@ -151,6 +152,7 @@ void Run<D>::restore(const CheckpointData& c) {
   pr.procrustesNotConverged = c.procrustesNotConverged;
   pr.procrustesNotConvergedPhase = c.procrustesNotConvergedPhase;
   schedule_->restore(pr, st);
+  schedule_->setShapeModelState(c.shapeModelState);
   logRows_ = c.logRows;
 }
 

@@ -318,9 +318,26 @@ FittedShapeModel Schedule<D>::fitShapeModel() const {
   Y.build(system_);
   FittedShapeModel f;
   f.model = shapeModelType(options_.shapeModel).make(options_.shapeModelInput, system_.numShapes());
+  const std::vector<double> state = shapeModelState();
+  if (!state.empty()) f.model->setState(state);  // a warm-started model continues from the run's fit
   f.shapes = Y.matrix();
   f.model->residuals(f.shapes, f.residuals);
   return f;
+}
+
+template <unsigned D>
+std::vector<double> Schedule<D>::shapeModelState() const {
+  const int pi = shapeModelPhase();
+  if (pi < 0 || !phases_[std::size_t(pi)].settings.correspondence) return {};
+  const ShapeModel* m = phases_[std::size_t(pi)].settings.correspondence->shapeModel();
+  return m ? m->state() : std::vector<double>();
+}
+
+template <unsigned D>
+void Schedule<D>::setShapeModelState(const std::vector<double>& state) {
+  const int pi = shapeModelPhase();
+  if (pi < 0 || !phases_[std::size_t(pi)].settings.correspondence) return;
+  if (ShapeModel* m = phases_[std::size_t(pi)].settings.correspondence->shapeModel()) m->setState(state);
 }
 
 template <unsigned D>

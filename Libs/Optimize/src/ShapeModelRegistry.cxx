@@ -29,6 +29,7 @@ std::shared_ptr<ShapeModel> makeMixedEffects(const ShapeModelInput& in, int shap
   MixedEffectsOptions o;
   o.iterations = in.mixedEffectsIterations;
   o.tolerance = in.mixedEffectsTolerance;
+  o.warmIterations = in.mixedEffectsWarmIterations;
   return std::make_shared<MixedEffectsShapeModel>(t, in.subjects, o);
 }
 }  // namespace

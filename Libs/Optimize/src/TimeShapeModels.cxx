@@ -212,6 +212,10 @@ void MixedEffectsShapeModel::residuals(const Matrix& Y, Matrix& R) {
   const size_t m = subjectShapes_.size();
   const std::vector<std::vector<int>>& shapes = subjectShapes_;
   const std::vector<Mat2>& S = subjectS_;
+  // a warm start continues from the previous fit's variances (same rows)
+  const bool warm = options_.warmIterations > 0 && sigma2_.size() == rows && covariance_.rows() == rows;
+  const Vector previousSigma2 = warm ? sigma2_ : Vector();
+  const Matrix previousCovariance = warm ? covariance_ : Matrix();
   fixedIntercept_.resize(rows);
   fixedSlope_.resize(rows);
   sigma2_.resize(rows);
@@ -247,9 +251,15 @@ void MixedEffectsShapeModel::residuals(const Matrix& Y, Matrix& R) {
       w.project(y.data());
       double s2 = 1;
       Mat2 D = Mat2::Identity();
+      int limit = options_.iterations;
+      if (warm && previousSigma2[r] > 0 && std::isfinite(previousSigma2[r])) {
+        s2 = previousSigma2[r];
+        D << previousCovariance(r, 0), previousCovariance(r, 1), previousCovariance(r, 1), previousCovariance(r, 2);
+        limit = options_.warmIterations;
+      }
       bool ok = true;
       int it = 0;
-      while (it < options_.iterations) {
+      while (it < limit) {
         if (!w.prepare(s2, D)) {
           ok = false;
           break;
@@ -315,6 +325,29 @@ void MixedEffectsShapeModel::residuals(const Matrix& Y, Matrix& R) {
   double sum = 0;
   for (Eigen::Index n = 0; n < N; ++n) sum += R.col(n).squaredNorm();
   vEpsilon_ = sum / double(N);
+}
+
+std::vector<double> MixedEffectsShapeModel::state() const {
+  std::vector<double> s;
+  if (covariance_.rows() != sigma2_.size()) return s;
+  s.reserve(std::size_t(4 * sigma2_.size()));
+  for (Eigen::Index r = 0; r < sigma2_.size(); ++r) {
+    s.push_back(sigma2_[r]);
+    for (int k = 0; k < 3; ++k) s.push_back(covariance_(r, k));
+  }
+  return s;
+}
+
+void MixedEffectsShapeModel::setState(const std::vector<double>& s) {
+  if (s.size() % 4 != 0)
+    throw InvalidArgument("mixed-effects model: a state has 4 values per row, got " + std::to_string(s.size()));
+  const Eigen::Index rows = Eigen::Index(s.size() / 4);
+  sigma2_.resize(rows);
+  covariance_.resize(rows, 3);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    sigma2_[r] = s[std::size_t(4 * r)];
+    for (int k = 0; k < 3; ++k) covariance_(r, k) = s[std::size_t(4 * r + 1 + k)];
+  }
 }
 
 void MixedEffectsShapeModel::residualsAtFixedVariance(const Matrix& Y, Matrix& R) const {

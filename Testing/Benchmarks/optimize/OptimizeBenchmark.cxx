@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "pssm/Common/Threads.h"
 #include "pssm/IO/Parameters.h"
@@ -113,10 +114,13 @@ int timeModels(int shapes, int particles, int iterations) {
   std::printf("threads %d, %d shapes x %d particles, %d iterations\n%-14s %10s %10s %8s\n", threadCount(), shapes,
               particles, iterations, "model", "wall_ms/it", "cpu_ms/it", "ratio");
   double meanCpu = 0;
-  const std::vector<std::pair<std::string, int>> runs = {
-      {"mean", 0}, {"regression", 0}, {"mixed_effects", 50}, {"mixed_effects", 20}, {"mixed_effects", 10}};
-  for (const auto& [model, emIterations] : runs) {
+  // (model, EM iterations of a cold fit, warm iterations per refit; 0 = every refit cold)
+  const std::vector<std::tuple<std::string, int, int>> runs = {{"mean", 0, 0},          {"regression", 0, 0},
+                                                               {"mixed_effects", 50, 5}, {"mixed_effects", 50, 0},
+                                                               {"mixed_effects", 20, 0}, {"mixed_effects", 10, 0}};
+  for (const auto& [model, emIterations, warmIterations] : runs) {
     input.mixedEffectsIterations = std::max(emIterations, 1);
+    input.mixedEffectsWarmIterations = warmIterations;
     ps.setAllLocalPositions(start, /*project=*/false);
     for (int s = 0; s < shapes; ++s) ps.setProcrustesTransform(s, TransformD<3>::Identity());
     Optimizer<3>& opt = schedule.optimizer();
@@ -137,8 +141,11 @@ int timeModels(int shapes, int particles, int iterations) {
     opt.run(phase);
     const double wall = secondsSince(t0), cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     if (model == "mean") meanCpu = cpu;
-    const std::string label = emIterations > 0 ? model + " (EM " + std::to_string(emIterations) + ")" : model;
-    std::printf("%-20s %10.2f %10.2f %8.3f\n", label.c_str(), 1e3 * wall / iterations, 1e3 * cpu / iterations,
+    const std::string label =
+        emIterations == 0 ? model
+        : warmIterations > 0 ? model + " (EM " + std::to_string(emIterations) + ", warm " + std::to_string(warmIterations) + ")"
+                             : model + " (EM " + std::to_string(emIterations) + " cold)";
+    std::printf("%-30s %10.2f %10.2f %8.3f\n", label.c_str(), 1e3 * wall / iterations, 1e3 * cpu / iterations,
                 cpu / meanCpu);
     std::fflush(stdout);
   }

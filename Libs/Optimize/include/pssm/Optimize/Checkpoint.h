@@ -30,6 +30,7 @@ struct CheckpointData {
   std::vector<int> fixedDomains;                 ///< fixed domain indices
   long procrustesNotConverged = 0;               ///< alignments that did not converge so far
   std::string procrustesNotConvergedPhase;       ///< the phase of the first
+  std::vector<double> shapeModelState;           ///< Schedule::shapeModelState (warm-started EM)
 };
 
 void writeCheckpoint(const std::string& path, const CheckpointData& data);

@@ -186,6 +186,11 @@ public:
   /// with the default position feature: world coordinates / shapeSpaceUnit()). A fresh model
   /// from the registry, so the fit is the same whether the run was resumed or not.
   FittedShapeModel fitShapeModel() const;
+  /// The state of the shape-model phase's model (ShapeModel::state: the warm-started EM's
+  /// variances; empty for stateless models or before the phase ran), for checkpoints; set it back
+  /// with setShapeModelState after restore(). fitShapeModel() starts from it.
+  std::vector<double> shapeModelState() const;
+  void setShapeModelState(const std::vector<double>& state);
   /// True when the features are the default positions (then shape-space = world / shapeSpaceUnit()).
   bool positionFeatures() const { return positionFeatures_; }
 

@@ -19,6 +19,7 @@ struct ShapeModelInput {
   /// tolerance that may stop them earlier (0: never; MixedEffectsOptions in TimeShapeModels.h)
   int mixedEffectsIterations = 50;
   double mixedEffectsTolerance = 0;
+  int mixedEffectsWarmIterations = 5;  ///< MixedEffectsOptions::warmIterations
 };
 
 struct ShapeModelType {

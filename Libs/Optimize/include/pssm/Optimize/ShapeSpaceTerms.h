@@ -29,6 +29,10 @@ public:
   /// projection (P^2 = P = P^T) and dE/dR = R S with S commuting with P (both terms here, since
   /// S is a function of R^T R = P Y^T Y P), because then dE/dR P = R S P = R P S = R S.
   virtual void residualGradientToShape(Matrix& gradient) const { (void)gradient; }
+  /// What a refit starts from besides Y (empty for stateless models): checkpointed so that a
+  /// resumed run continues exactly (Schedule::shapeModelState).
+  virtual std::vector<double> state() const { return {}; }
+  virtual void setState(const std::vector<double>& state) { (void)state; }
 };
 
 /// model(Y) = the row mean of Y.
@@ -53,6 +57,8 @@ public:
   virtual void evaluate(const Matrix& Y, double alpha, ShapeSpaceEvaluation& out) = 0;
   /// Whether the term uses alpha (its schedule is logged and checkpointed only then).
   virtual bool usesRegularization() const = 0;
+  /// The shape model whose residuals the term measures (nullptr when none).
+  virtual ShapeModel* shapeModel() { return nullptr; }
 };
 
 /// Ensemble entropy with regularization alpha, scaled as the reference's update (Y (Y^T Y/(N-1) +
@@ -69,6 +75,7 @@ public:
   void evaluate(const Matrix& Y, double alpha, ShapeSpaceEvaluation& out) override;
   bool usesRegularization() const override { return true; }
   ShapeModel& model() { return *model_; }
+  ShapeModel* shapeModel() override { return model_.get(); }
 
 private:
   std::shared_ptr<ShapeModel> model_;
@@ -83,6 +90,7 @@ public:
   std::string name() const override { return "mean_energy"; }
   void evaluate(const Matrix& Y, double alpha, ShapeSpaceEvaluation& out) override;
   bool usesRegularization() const override { return false; }
+  ShapeModel* shapeModel() override { return model_.get(); }
 
 private:
   std::shared_ptr<ShapeModel> model_;
@@ -107,6 +115,8 @@ public:
   std::string name() const override;
   void evaluate(const Matrix& Y, double alpha, ShapeSpaceEvaluation& out) override;
   bool usesRegularization() const override;
+  /// The first block's (the positions').
+  ShapeModel* shapeModel() override { return blocks_.empty() ? nullptr : blocks_.front().term->shapeModel(); }
   const std::vector<Block>& blocks() const { return blocks_; }
   /// The energy of each block (unweighted) at the last evaluate().
   const std::vector<double>& blockEnergies() const { return energies_; }

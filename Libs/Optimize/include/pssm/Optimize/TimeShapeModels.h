@@ -55,6 +55,13 @@ struct MixedEffectsOptions {
   /// 0: always run `iterations`. > 0: stop a row once |d sigma^2| <= tol sigma^2 and every
   /// |dD_kl| <= tol sqrt(D_kk D_ll) in one iteration.
   double tolerance = 0;
+  /// > 0: every refit after the first runs at most this many EM iterations, starting from the
+  /// previous fit's sigma^2 and D of the row (the first fit, and rows whose previous fit was
+  /// degenerate, start from sigma^2 = 1, D = I and run `iterations`). Refitted every optimization
+  /// iteration, the EM then continues across iterations towards the ML estimate at a fraction of
+  /// the cost. 0: every refit starts from sigma^2 = 1, D = I (the reference). The state is
+  /// state()/setState().
+  int warmIterations = 0;
   MixedEffectsGradient gradient = MixedEffectsGradient::FixedVariance;
 };
 
@@ -104,6 +111,10 @@ public:
   Eigen::Matrix2d randomEffectsCovariance(Eigen::Index row) const;
   /// EM iterations run per row (options.iterations unless the tolerance stopped it earlier).
   const std::vector<int>& iterationsRun() const { return iterationsRun_; }
+  /// Per row sigma^2 and D of the last fit (4 values a row); empty before the first fit.
+  std::vector<double> state() const override;
+  /// InvalidArgument for a size that is not a multiple of 4.
+  void setState(const std::vector<double>& state) override;
   /// V_epsilon of Ch. 4 §3.3: the mean over shapes of the squared norm of the shape's residual.
   double vEpsilon() const { return vEpsilon_; }
 

@@ -123,6 +123,31 @@ def recovery(label, me_json, cohort_csv, fixed_R, fixed_r):
         print("| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |" % (label, t, R, fixed_R(t), lineR(t), r, fixed_r(t), liner(t)))
 
 
+def ch3_recovery(out):
+    """The regression line of the p = 0.01 cohort's re-optimized run (permute*/unpermuted) at the
+    smallest and largest t, as torus radii, against the generating R = 30 + 3t, r = 10 + t and the
+    least-squares line through the generated shapes' radii."""
+    d = os.path.join(out, "tori_p0.01")
+    for sub in ("permute_more", "permute"):
+        f = os.path.join(d, sub, "unpermuted", "regression.json")
+        if os.path.exists(f):
+            break
+    else:
+        return
+    j = load(f)
+    with open(os.path.join(d, "cohort", "cohort.csv")) as fh:
+        rows = list(csv.DictReader(fh))
+    T = [float(r["t"]) for r in rows]
+    lineR, liner = ols(T, [float(r["R"]) for r in rows]), ols(T, [float(r["r"]) for r in rows])
+    print("| t | fitted R | generating R | R line of the generated shapes | fitted r | generating r | "
+          "r line of the generated shapes |\n|---|---|---|---|---|---|---|")
+    ts = j["explanatory_variable"]
+    for t in (min(ts), max(ts)):
+        R, r = torus_radii(predicted(j["intercept"], j["slope"], t))
+        print("| %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |" % (t, R, 30 + 3 * t, lineR(t), r, 10 + t, liner(t)))
+    print()
+
+
 def ch4(out):
     print("## Ch. 4\n")
     print("| cohort | shapes (individuals) | V_epsilon unpermuted | permuted range | p | P |")
@@ -158,5 +183,6 @@ if __name__ == "__main__":
         ch3(sys.argv[1])
         if os.path.isdir(os.path.join(sys.argv[1], "tori_p0.01", "permute_more")):
             ch3(sys.argv[1], "permute_more")
+        ch3_recovery(sys.argv[1])
     if len(sys.argv) > 2 and os.path.isdir(sys.argv[2]):
         ch4(sys.argv[2])

@@ -161,14 +161,16 @@ def ch4(out):
         print("| %s | %d (%d) | %.1f | %.1f .. %.1f | %.4f | %d |" % (
             c, len(me["shapes"]), len(me["subjects"]), r["statistic"], r["null_min"], r["null_max"], r["p_value"],
             r["permutations"]))
-    pm = os.path.join(out, "groups", "permute", "permutation_test.json")
-    if os.path.exists(pm):
+    print("\n| cohort | groups test | T^2 unpermuted | permuted range | p | P |\n|---|---|---|---|---|---|")
+    for c in ("groups", "groups_unequal"):
+        pm = os.path.join(out, c, "permute", "permutation_test.json")
+        if not os.path.exists(pm):
+            continue
         r = load(pm)
-        print("\n| groups test | T^2 unpermuted | permuted range | p | P |\n|---|---|---|---|---|")
         for k in ("slope", "intercept"):
             b = r[k]
-            print("| %s | %.3f | %.3f .. %.3f | %.4f | %d |" % (k, b["statistic"], b["null_min"], b["null_max"],
-                                                               b["p_value"], b["permutations"]))
+            print("| %s | %s | %.3f | %.3f .. %.3f | %.4f | %d |" % (c, k, b["statistic"], b["null_min"], b["null_max"],
+                                                                    b["p_value"], b["permutations"]))
     print("\n| cohort | t | fitted R | generating R (population) | R line of the generated shapes | fitted r | "
           "generating r (population) | r line of the generated shapes |\n|---|---|---|---|---|---|---|---|")
     for c in ("lme", "unequal"):

@@ -162,13 +162,8 @@ TEST(MeshDomainRun, ByteIdenticalForOneAndTwoThreadsAndResumeIsTheSame) {
   runXml(dir, xml);
   EXPECT_EQ(one, outputs());
   for (long stopAt : {20L, 45L}) {
-    fs::remove_all(dir + "/out");
-    RunOptions interrupted;
-    interrupted.stopAfterIterations = stopAt;
-    EXPECT_TRUE(runXml(dir, xml, interrupted).interrupted);
-    RunOptions resume;
-    resume.resume = true;
-    runXml(dir, xml, resume);
+    EXPECT_TRUE(runInterrupted(dir, xml, stopAt));
+    resumeRun(dir, xml);
     EXPECT_EQ(one, outputs()) << stopAt;
   }
   setThreadCount(0);

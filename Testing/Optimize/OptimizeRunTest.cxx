@@ -103,14 +103,9 @@ TEST(OptimizeRun, ResumeEndsInTheSameFiles) {
   const std::string refLog = readFileBytes(dir + "/out/energy.csv");
   const std::string refT = readFileBytes(dir + "/out/transform");
   for (long stopAt : {20L, 45L, 50L}) {  // inside a split round, inside the optimization, at its boundary
-    fs::remove_all(dir + "/out");
-    RunOptions interrupted;
-    interrupted.stopAfterIterations = stopAt;
-    EXPECT_TRUE(runXml(dir, xml, interrupted).interrupted);
+    EXPECT_TRUE(runInterrupted(dir, xml, stopAt));
     EXPECT_FALSE(fs::exists(dir + "/out/ell0_world.particles"));
-    RunOptions resume;
-    resume.resume = true;
-    runXml(dir, xml, resume);
+    resumeRun(dir, xml);
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       EXPECT_EQ(ref[2 * i], readFileBytes(dir + "/out/ell" + std::to_string(i) + "_local.particles")) << stopAt;
       EXPECT_EQ(ref[2 * i + 1], readFileBytes(dir + "/out/ell" + std::to_string(i) + "_world.particles")) << stopAt;

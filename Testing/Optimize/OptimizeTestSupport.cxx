@@ -143,6 +143,19 @@ RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions opt
   return runParameterFile(path, options);
 }
 
+bool runInterrupted(const std::string& dir, const std::string& xml, long stopAt) {
+  std::filesystem::remove_all(dir + "/out");
+  RunOptions interrupted;
+  interrupted.stopAfterIterations = stopAt;
+  return runXml(dir, xml, interrupted).interrupted;
+}
+
+RunSummary resumeRun(const std::string& dir, const std::string& xml) {
+  RunOptions resume;
+  resume.resume = true;
+  return runXml(dir, xml, resume);
+}
+
 std::string readFileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream ss;

@@ -43,6 +43,11 @@ std::string inputsXml(const std::vector<std::string>& inputs, const std::string&
 extern const std::string kSmallSchedule;
 /// Write `xml` as dir/params.xml and run it (relative paths resolve against dir).
 RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions options = {});
+/// The resume tests' first half: remove dir/out and run `xml` stopped after `stopAt` iterations
+/// in total (the checkpoint then holds the state). Returns whether the run was interrupted.
+bool runInterrupted(const std::string& dir, const std::string& xml, long stopAt);
+/// The second half: the same run with --resume.
+RunSummary resumeRun(const std::string& dir, const std::string& xml);
 
 std::string readFileBytes(const std::string& path);
 /// A fresh empty directory under the system temp folder.

@@ -126,14 +126,9 @@ TEST(TimeModelRun, MeanModelStageThenRegressionResumesToTheSameFiles) {
   // the split rounds take 5 x 8 = 40 iterations (1->2->...->32): stop inside the mean stage,
   // at the switch and inside the regression phase
   for (long stopAt : {43L, 46L, 50L}) {
-    fs::remove_all(dir + "/out");
-    RunOptions interrupted;
-    interrupted.stopAfterIterations = stopAt;
-    EXPECT_TRUE(runXml(dir, xml, interrupted).interrupted);
+    EXPECT_TRUE(runInterrupted(dir, xml, stopAt));
     EXPECT_FALSE(fs::exists(dir + "/out/slope"));
-    RunOptions resume;
-    resume.resume = true;
-    runXml(dir, xml, resume);
+    resumeRun(dir, xml);
     for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(ref[i], readFileBytes(dir + "/out/" + names[i])) << names[i] << " " << stopAt;
   }
 }
@@ -182,13 +177,8 @@ TEST(TimeModelRun, MixedEffectsWarmStartResumesToTheSameFiles) {
   const auto j = nlohmann::json::parse(ref[2]);
   EXPECT_EQ(j.at("em_iterations").at(0).at(0).get<int>(), 5);  // the final fit is a warm refit
   for (long stopAt : {44L, 50L}) {  // the split rounds take 40 iterations: inside the phase
-    fs::remove_all(dir + "/out");
-    RunOptions interrupted;
-    interrupted.stopAfterIterations = stopAt;
-    EXPECT_TRUE(runXml(dir, xml, interrupted).interrupted);
-    RunOptions resume;
-    resume.resume = true;
-    runXml(dir, xml, resume);
+    EXPECT_TRUE(runInterrupted(dir, xml, stopAt));
+    resumeRun(dir, xml);
     for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(ref[i], readFileBytes(dir + "/out/" + names[i])) << names[i] << " " << stopAt;
   }
 }

@@ -1,4 +1,3 @@
-#include "pssm/Common/FileNames.h"
 #include "pssm/Optimize/OptimizeRun.h"
 
 #include <algorithm>
@@ -224,15 +223,9 @@ RunSummary Run<D>::execute() {
   if (!opt_.initializeOnly && schedule.options().shapeModel != "mean" && schedule.hasShapeModelPhase()) {
     // the time model refitted on the final particles (the optimization's last fit precedes its
     // last sweep), in the term's units, written in world units
-    detail::TimeModelOutputInfo info;
-    info.outputDir = s_.outputDir;
-    info.pointsPrefix = s_.outputPointsPrefix;
-    for (int sh = 0; sh < system_->numShapes(); ++sh)
-      info.shapeNames.push_back(subjectStem(s_.inputs[std::size_t(system_->domainIndex(sh, 0))]));
-    info.particlesPerDomain = sum.particles;
-    info.dimension = int(D);
-    info.unit = schedule.shapeSpaceUnit();
-    detail::writeTimeModelOutputs(schedule.fitShapeModel(), info);
+    detail::writeTimeModelOutputs(schedule.fitShapeModel(),
+                                  detail::timeModelOutputInfo(*system_, s_, s_.outputDir, s_.outputPointsPrefix,
+                                                              schedule.shapeSpaceUnit()));
   }
   detail::writeSummary((fs::path(s_.outputDir) / (opt_.initializeOnly ? "initialize_summary.json" : "optimize_summary.json"))
                            .string(),

@@ -18,7 +18,6 @@
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Logger.h"
 #include "pssm/Common/Progress.h"
-#include "pssm/Common/FileNames.h"
 #include "pssm/Optimize/Schedule.h"
 #include "pssm/Optimize/TimeModelOutputs.h"
 #include "pssm/Optimize/TimeShapeModels.h"
@@ -203,6 +202,7 @@ private:
   ScheduleProgress sharedProgress_;
   std::vector<PlannedPhase> sharedPlan_;
   std::vector<std::vector<PointD<D>>> samples_;
+  std::vector<std::string> names_;  ///< per domain, for log messages
   bool sharedReady_ = false;
   double sharedSeconds_ = 0;
   // group-trend: the one optimization's trends
@@ -225,7 +225,8 @@ void PermutationRunner<D>::setupShared() {
                           " test needs the mixed_effects shape model (<explanatory_variable> with "
                           "<timepts_per_subject> > 1, or subjects), but the file's shape model is '" + model + "'");
   Schedule<D> schedule(*system_, options_, /*initializeOnly=*/false, detail::attributeFeatures<D>(s_));
-  schedule.setDomainNames(detail::domainNames(s_));
+  names_ = detail::domainNames(s_);
+  schedule.setDomainNames(names_);
   detail::markFixedLandmarks(*system_, s_);
   modelPhase_ = schedule.shapeModelPhase();
   if (modelPhase_ < 0)
@@ -270,7 +271,7 @@ Statistics PermutationRunner<D>::compute(int k, std::vector<int>& permutation) {
   system_->setAllLocalPositions(sharedPositions_, /*project=*/false);
   for (int sh = 0; sh < N; ++sh) system_->setProcrustesTransform(sh, sharedTransforms_[std::size_t(sh)]);
   Schedule<D> schedule(*system_, ok, /*initializeOnly=*/false, detail::attributeFeatures<D>(s_));
-  schedule.setDomainNames(detail::domainNames(s_));
+  schedule.setDomainNames(names_);
   schedule.setSurfaceSamples(samples_);
   // this schedule starts with the final particle counts: its plan has no split rounds, so its
   // shape-model phase has another index than in the shared run
@@ -290,13 +291,7 @@ Statistics PermutationRunner<D>::compute(int k, std::vector<int>& permutation) {
     const std::string out = (fs::path(dir_) / "unpermuted").string();
     std::vector<std::string> local, world;
     detail::writeParticleFiles<D>(*system_, s_.inputs, out, "", &local, &world);
-    TimeModelOutputInfo info;
-    info.outputDir = out;
-    for (int sh = 0; sh < N; ++sh) info.shapeNames.push_back(subjectStem(s_.inputs[std::size_t(system_->domainIndex(sh, 0))]));
-    for (int d = 0; d < system_->domainsPerShape(); ++d) info.particlesPerDomain.push_back(system_->numParticles(d));
-    info.dimension = int(D);
-    info.unit = unit;
-    writeTimeModelOutputs(fit, info);
+    writeTimeModelOutputs(fit, detail::timeModelOutputInfo(*system_, s_, out, "", unit));
   }
   if (o_.test == PermutationTestKind::Regression) {
     Vector t(N);

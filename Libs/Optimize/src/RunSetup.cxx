@@ -110,6 +110,20 @@ void markFixedLandmarks(ParticleSystem<D>& system, const OptimizeSettings& s) {
   }
 }
 
+template <unsigned D>
+TimeModelOutputInfo timeModelOutputInfo(const ParticleSystem<D>& system, const OptimizeSettings& s,
+                                        const std::string& outputDir, const std::string& pointsPrefix, double unit) {
+  TimeModelOutputInfo info;
+  info.outputDir = outputDir;
+  info.pointsPrefix = pointsPrefix;
+  for (int sh = 0; sh < system.numShapes(); ++sh)
+    info.shapeNames.push_back(subjectStem(s.inputs[std::size_t(system.domainIndex(sh, 0))]));
+  for (int d = 0; d < system.domainsPerShape(); ++d) info.particlesPerDomain.push_back(system.numParticles(d));
+  info.dimension = int(D);
+  info.unit = unit;
+  return info;
+}
+
 int runDimension(const OptimizeSettings& s) {
   if (s.inputs.empty()) throw InvalidArgument("no <inputs>");
   const int dim = domainDimension(s.domainType, s.inputs.front());
@@ -122,6 +136,10 @@ template std::unique_ptr<ParticleSystem<2>> buildParticleSystem<2>(const Optimiz
 template std::unique_ptr<ParticleSystem<3>> buildParticleSystem<3>(const OptimizeSettings&);
 template FeatureShapeMatrix<2>::FeatureList attributeFeatures<2>(const OptimizeSettings&);
 template FeatureShapeMatrix<3>::FeatureList attributeFeatures<3>(const OptimizeSettings&);
+template TimeModelOutputInfo timeModelOutputInfo<2>(const ParticleSystem<2>&, const OptimizeSettings&,
+                                                    const std::string&, const std::string&, double);
+template TimeModelOutputInfo timeModelOutputInfo<3>(const ParticleSystem<3>&, const OptimizeSettings&,
+                                                    const std::string&, const std::string&, double);
 template void markFixedLandmarks<2>(ParticleSystem<2>&, const OptimizeSettings&);
 template void markFixedLandmarks<3>(ParticleSystem<3>&, const OptimizeSettings&);
 

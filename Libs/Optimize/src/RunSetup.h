@@ -10,6 +10,7 @@
 
 #include "pssm/Optimize/OptimizeParameters.h"
 #include "pssm/Optimize/Schedule.h"
+#include "pssm/Optimize/TimeModelOutputs.h"
 
 namespace pssm::detail {
 
@@ -32,6 +33,13 @@ std::vector<std::string> domainNames(const OptimizeSettings& settings);
 /// Mark <fixed_landmarks>; InvalidArgument for a particle the domain does not have.
 template <unsigned D>
 void markFixedLandmarks(ParticleSystem<D>& system, const OptimizeSettings& settings);
+
+/// What writeTimeModelOutputs needs of a run: its shapes' names (first domain's input stem),
+/// particle counts, dimension and the shape-space unit; files go to `outputDir`, named with
+/// `pointsPrefix` ("" : slope, intercept, ...).
+template <unsigned D>
+TimeModelOutputInfo timeModelOutputInfo(const ParticleSystem<D>& system, const OptimizeSettings& settings,
+                                        const std::string& outputDir, const std::string& pointsPrefix, double unit);
 
 /// The dimension of the run's domains (2 or 3) from its first input; InvalidArgument for an
 /// unknown domain type or another dimension.

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -180,6 +181,62 @@ TEST(TimeModelRun, MixedEffectsWarmStartResumesToTheSameFiles) {
     EXPECT_TRUE(runInterrupted(dir, xml, stopAt));
     resumeRun(dir, xml);
     for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(ref[i], readFileBytes(dir + "/out/" + names[i])) << names[i] << " " << stopAt;
+  }
+}
+
+/// Mean |row| of a slope file with `dim` columns, over rows [first, first + count).
+double meanSlopeLength(const std::string& path, int dim, int first, int count) {
+  const PointMatrix slope = readParticles(path, dim);
+  double mean = 0;
+  for (int p = first; p < first + count; ++p) mean += slope.row(p).norm() / double(count);
+  return mean;
+}
+
+// The regression phase in 2D (circles) and with two domains per shape (two concentric spheres
+// growing at different rates): every particle's slope is its domain's growth rate.
+TEST(TimeModelRun, RegressionIn2DAndWithTwoDomainsPerShape) {
+  const std::string run =
+      "<iterations_per_split>8</iterations_per_split>\n<optimization_iterations>16</optimization_iterations>\n"
+      "<starting_regularization>10</starting_regularization>\n<ending_regularization>0.1</ending_regularization>\n"
+      "<procrustes_interval>2</procrustes_interval>\n<procrustes_scaling>0</procrustes_scaling>\n"
+      "<checkpointing_interval>0</checkpointing_interval>\n<save_init_splits>0</save_init_splits>\n";
+  {
+    const std::string dir = freshDirectory("tm-2d");
+    std::vector<std::string> inputs;
+    for (int i = 0; i < 6; ++i) {
+      inputs.push_back(dir + "/c" + std::to_string(i) + ".nrrd");
+      const double r = kA + kB * i;
+      writeAnalyticDT<2>(inputs.back(), 32, 1.0, [&](const PointD<2>& x) { return x.norm() - r; });
+    }
+    const RunSummary sum = runXml(dir, xmlFor(inputs, run + "<number_of_particles>24</number_of_particles>\n"));
+    EXPECT_EQ(sum.dimension, 2);
+    EXPECT_EQ(sum.phases.back().name, "optimize_regression");
+    const double mean = meanSlopeLength(dir + "/out/slope", 2, 0, 24);
+    std::cout << "2D: mean |slope| " << mean << " (b = " << kB << ")\n";
+    EXPECT_NEAR(mean, kB, 0.03 * kB);
+  }
+  {
+    const std::string dir = freshDirectory("tm-two-domains");
+    std::vector<std::string> inputs;
+    std::string t;
+    for (int i = 0; i < 6; ++i) {
+      for (const auto& [name, a, b] : {std::tuple{"outer", kA + 3, kB}, std::tuple{"inner", 3.0, 0.3}}) {
+        inputs.push_back(dir + "/" + name + std::to_string(i) + ".nrrd");
+        const double r = a + b * i;
+        writeAnalyticDT<3>(inputs.back(), 36, 1.0, [&](const PointD<3>& x) { return x.norm() - r; });
+      }
+      t += std::to_string(i) + " ";
+    }
+    std::string xml = "<?xml version=\"1.0\" ?>\n<inputs>\n";
+    for (const auto& f : inputs) xml += fs::path(f).filename().string() + "\n";
+    xml += "</inputs>\n<domains_per_shape>2</domains_per_shape>\n<number_of_particles>16 16</number_of_particles>\n"
+           "<explanatory_variable>" + t + "</explanatory_variable>\n<output_dir>out</output_dir>\n" + run;
+    const RunSummary sum = runXml(dir, xml);
+    EXPECT_EQ(sum.phases.back().name, "optimize_regression");
+    const double outer = meanSlopeLength(dir + "/out/slope", 3, 0, 16), inner = meanSlopeLength(dir + "/out/slope", 3, 16, 16);
+    std::cout << "two domains: mean |slope| " << outer << " (b = " << kB << "), " << inner << " (b = 0.3)\n";
+    EXPECT_NEAR(outer, kB, 0.03 * kB);
+    EXPECT_NEAR(inner, 0.3, 0.03 * 0.3);
   }
 }
 

@@ -61,6 +61,11 @@ if(TARGET pssmMeshTestShapes)
     SOURCES MeshDomainRunTest.cxx
     LIBS pssmOptimizeTestSupport pssmMeshTestShapes ParticleSSM::MeshIO
     LABEL integration)
+  # Geodesic interactions (issue 12 item 2): mesh and image domains, a thin slot, threads, resume.
+  pssm_add_gtest(NAME OptimizeGeodesicTests
+    SOURCES GeodesicRunTest.cxx
+    LIBS pssmOptimizeTestSupport pssmMeshTestShapes ParticleSSM::MeshIO
+    LABEL integration)
 endif()
 
 # Surface normals (issue 12 item 3): sphere maps, Karcher mean, attribute and log-map features

@@ -155,18 +155,9 @@ TEST(MeshDomainRun, ByteIdenticalForOneAndTwoThreadsAndResumeIsTheSame) {
     out.push_back(readFileBytes(dir + "/out/transform"));
     return out;
   };
-  setThreadCount(1);
-  runXml(dir, xml);
-  const auto one = outputs();
-  setThreadCount(2);
-  runXml(dir, xml);
-  EXPECT_EQ(one, outputs());
-  for (long stopAt : {20L, 45L}) {
-    EXPECT_TRUE(runInterrupted(dir, xml, stopAt));
-    resumeRun(dir, xml);
-    EXPECT_EQ(one, outputs()) << stopAt;
-  }
-  setThreadCount(0);
+  const auto runs = outputsAcrossThreadsAndResumes(dir, xml, outputs, {20L, 45L});
+  const auto& one = runs.front();
+  for (std::size_t k = 1; k < runs.size(); ++k) EXPECT_EQ(one, runs[k]) << (k == 1 ? "2 threads" : "resume");
 }
 
 TEST(MeshDomainCli, NonManifoldMeshAnd2DExitWith2NamingTheFile) {

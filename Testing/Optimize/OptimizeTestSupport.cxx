@@ -5,12 +5,14 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include <itkBinaryThresholdImageFilter.h>
 #include <itkDiscreteGaussianImageFilter.h>
 #include <itkLinearInterpolateImageFunction.h>
 #include <itkSignedMaurerDistanceMapImageFilter.h>
 
+#include "pssm/Common/Threads.h"
 #include "pssm/IO/ImageIO.h"
 #include "pssm/IO/ParticleFile.h"
 #include "pssm/Optimize/OptimizeParameters.h"
@@ -141,6 +143,24 @@ RunSummary runXml(const std::string& dir, const std::string& xml, RunOptions opt
   const std::string path = dir + "/params.xml";
   std::ofstream(path) << xml;
   return runParameterFile(path, options);
+}
+
+std::vector<std::vector<std::string>> outputsAcrossThreadsAndResumes(
+    const std::string& dir, const std::string& xml, const std::function<std::vector<std::string>()>& outputs,
+    const std::vector<long>& stops) {
+  std::vector<std::vector<std::string>> out;
+  for (int threads : {1, 2}) {
+    setThreadCount(threads);
+    runXml(dir, xml);
+    out.push_back(outputs());
+  }
+  for (long stopAt : stops) {
+    if (!runInterrupted(dir, xml, stopAt)) throw std::runtime_error("the run was not interrupted at " + std::to_string(stopAt));
+    resumeRun(dir, xml);
+    out.push_back(outputs());
+  }
+  setThreadCount(0);
+  return out;
 }
 
 bool runInterrupted(const std::string& dir, const std::string& xml, long stopAt) {

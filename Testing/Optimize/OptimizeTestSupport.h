@@ -49,6 +49,13 @@ bool runInterrupted(const std::string& dir, const std::string& xml, long stopAt)
 /// The second half: the same run with --resume.
 RunSummary resumeRun(const std::string& dir, const std::string& xml);
 
+/// The determinism check of a run: `outputs()` (file contents) after running `xml` with 1 thread,
+/// with 2 threads, and interrupted after each of `stops` iterations then resumed (thread count
+/// reset to the default afterwards). Every entry must equal the first.
+std::vector<std::vector<std::string>> outputsAcrossThreadsAndResumes(
+    const std::string& dir, const std::string& xml, const std::function<std::vector<std::string>()>& outputs,
+    const std::vector<long>& stops);
+
 std::string readFileBytes(const std::string& path);
 /// A fresh empty directory under the system temp folder.
 std::string freshDirectory(const std::string& name);

@@ -68,7 +68,7 @@ TEST(RunSummaryJson, WritesEveryKeyInOrderAndReadsBackExactly) {
   EXPECT_EQ(keys, (std::vector<std::string>{"parameters", "dimension", "shapes", "domains_per_shape",
                                             "particles_per_domain", "threads", "total_iterations", "phases",
                                             "final_sampling_energy", "final_correspondence_energy", "final_alpha",
-                                            "final_coverage", "not_converged"}));
+                                            "final_coverage", "final_mean_sigma", "not_converged"}));
   // parameters: every key of the table, as text, in table order
   const auto& params = j.at("parameters");
   ASSERT_EQ(params.size(), 3u);
@@ -77,6 +77,33 @@ TEST(RunSummaryJson, WritesEveryKeyInOrderAndReadsBackExactly) {
   EXPECT_EQ(params.at("input_name").get<std::string>(), kAwkward);
   EXPECT_EQ(params.at("ending_regularization"), "0.1");
 
+  EXPECT_FALSE(j.contains("geodesics"));  // only for runs that report them
+  {
+    RunSummary g = s;
+    RunSummary::GeodesicDomainSummary d;
+    d.vertices = 2000;
+    d.tableRadius = 0.1 + 0.2;
+    d.pairs = 123456789012LL;
+    d.lookupBytes = 3 * 1048576;
+    d.interactions = 4000;
+    d.acrossGap = 12;
+    d.acrossGapUsed = 0;
+    g.geodesics = {d};
+    g.finalUpdates = 4;
+    g.finalIntrinsicUpdates = 3;
+    detail::writeSummary((dir / "geodesic_summary.json").string(), p, g, 1);
+    const auto k = nlohmann::ordered_json::parse(slurp(dir / "geodesic_summary.json"));
+    ASSERT_EQ(k.at("geodesics").size(), 1u);
+    const auto& e = k.at("geodesics")[0];
+    EXPECT_EQ(e.at("vertices"), 2000);
+    EXPECT_EQ(e.at("table_radius").get<double>(), 0.1 + 0.2);
+    EXPECT_EQ(e.at("stored_pairs").get<long long>(), 123456789012LL);
+    EXPECT_EQ(e.at("lookup_mib").get<double>(), 3.0);
+    EXPECT_EQ(e.at("final_interactions"), 4000);
+    EXPECT_EQ(e.at("final_pairs_across_gaps"), 12);
+    EXPECT_EQ(e.at("final_interactions_across_gaps"), 0);
+    EXPECT_EQ(k.at("final_geodesic_update_fraction").get<double>(), 0.75);
+  }
   EXPECT_EQ(j.at("dimension"), 2);
   EXPECT_EQ(j.at("shapes"), 5);
   EXPECT_EQ(j.at("domains_per_shape"), 2);

@@ -6,7 +6,7 @@ pssm_add_gtest(NAME ParticlesTests
 # The mesh domain (issue 12) on the generated surfaces of Testing/Mesh (MeshShapes).
 if(TARGET pssmMeshTestShapes)
   pssm_add_gtest(NAME MeshDomainTests
-    SOURCES MeshDomainTest.cxx
+    SOURCES MeshDomainTest.cxx GeodesicDomainTest.cxx
     LIBS ParticleSSM::Particles ParticleSSM::Mesh pssmMeshTestShapes
     LABEL unit)
 endif()

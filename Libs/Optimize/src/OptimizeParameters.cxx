@@ -150,8 +150,17 @@ void addScheduleTags(ParameterTable& t) {
   t.addIgnored("visualizer_screenshot_directory", T::String, "v6 visualizer.");
   t.addIgnored("write_transform_files", T::Bool, "v6: the transforms are always written.");
   t.addIgnored("python_filename", T::String, "v6 embedded Python hook.");
-  t.addIgnored("geodesics_enabled", T::Bool, "v6 mesh geodesics.");
-  t.addIgnored("geodesics_cache_size_multiplier", T::Int, "v6 mesh geodesics.");
+  t.add("geodesics_enabled", T::Bool, "0",
+        "v6: 1: the sampling entropy measures geodesic instead of Euclidean distances between a particle and its "
+        "neighbours (dissertation Ch. 5), on image domains (through a surface mesh extracted from the distance "
+        "transform) and mesh domains; 3D only (docs/algorithms/geodesic-interactions.md).");
+  t.addIgnored("geodesics_cache_size_multiplier", T::Int,
+               "v6 geodesic cache budget; ParticleSSM precomputes every vertex pair within geodesic_radius_factor "
+               "(no cache).");
+  t.add("geodesic_remesh_percent", T::Double, "100",
+        "v6: with geodesics_enabled, the geodesic surface mesh is decimated to this percentage of its vertices "
+        "(100: the geodesic_vertices_per_particle rule decides).")
+      .range(0.1, 100);
   t.addIgnored("mesh_ffc_mode", T::Int, "v6 free-form constraints.");
   t.addIgnored("num_ffcs_per_input", T::IntList, "v6 free-form constraints.");
   t.addIgnored("ffcs", T::PathList, "v6 free-form constraints.");
@@ -190,6 +199,25 @@ void addInternalTags(ParameterTable& t) {
         "'optimize_<model>'), on one regularization schedule. 0: the reference's schedule (the split rounds are "
         "the mean-model stage).")
       .range(0, 1e9);
+  t.add("geodesic_radius_factor", T::Double, "2",
+        "With geodesics_enabled: the geodesic table holds the vertex pairs within this many times the predicted "
+        "kernel support at the final particle count (3 sigma, sigma = 0.6 times the hexagonal spacing "
+        "sqrt(2 area / (sqrt(3) particles))), plus two longest edges; a particle whose neighbourhood is wider "
+        "(early split rounds) uses Euclidean distances for that update.")
+      .range(0.25, 100);
+  t.add("geodesic_vertices_per_particle", T::Int, "8",
+        "With geodesics_enabled: a geodesic surface mesh with more than this many vertices per final particle is "
+        "decimated to about that many (quadric decimation; at least 2000 vertices); 0: never decimate.")
+      .atLeast(0);
+  t.add("geodesic_interpolation", T::String, "trilateration",
+        "With geodesics_enabled: the distance between two surface points from the table's vertex pairs: "
+        "'trilateration' (a virtual source in each face's plane) or 'two_layer' (the chapter's two-layer "
+        "barycentric interpolation).");
+  t.add("geodesic_shortcut_report", T::Bool, "0",
+        "1: optimize_summary.json reports, per domain, the neighbour pairs within the final kernel support by "
+        "Euclidean distance and, of those, the pairs not within it geodesically (interactions across a gap), also "
+        "when geodesics_enabled is 0 (the geodesic table is then built at the end, by the same rules). With "
+        "geodesics_enabled the report is always written.");
   t.add("normal_entropy", T::Double, "0",
         "Weight of the surface-normal entropy (dissertation Ch. 5): every phase adds this times the entropy (mean "
         "energy during initialization) of the log maps of each particle's normals at their Frechet mean on the "
@@ -455,6 +483,9 @@ void checkValues(const Parameters& p, std::vector<ParseIssue>& out) {
     out.push_back(p.issue("domain_type", "<domain_type> '" + p.getString("domain_type") +
                                              "' is not a domain type (known: " + domainTypeNames() + ")"));
   bool knownModel = false;
+  if (p.getString("geodesic_interpolation") != "trilateration" && p.getString("geodesic_interpolation") != "two_layer")
+    out.push_back(p.issue("geodesic_interpolation", "<geodesic_interpolation> '" + p.getString("geodesic_interpolation") +
+                                                        "' is not one of: trilateration, two_layer"));
   for (const auto& m : shapeModelTypes()) knownModel = knownModel || m.name == p.getString("shape_model");
   if (!knownModel)
     out.push_back(p.issue("shape_model", "<shape_model> '" + p.getString("shape_model") +
@@ -553,6 +584,12 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   o.shapeModelInput.mixedEffectsIterations = p.getInt("mixed_effects_iterations");
   o.shapeModelInput.mixedEffectsTolerance = p.getDouble("mixed_effects_tolerance");
   o.shapeModelInput.mixedEffectsWarmIterations = p.getInt("mixed_effects_warm_iterations");
+  s.geodesics.enabled = p.getBool("geodesics_enabled");
+  s.geodesics.remeshPercent = p.getDouble("geodesic_remesh_percent");
+  s.geodesics.radiusFactor = p.getDouble("geodesic_radius_factor");
+  s.geodesics.verticesPerParticle = p.getInt("geodesic_vertices_per_particle");
+  s.geodesics.interpolation = p.getString("geodesic_interpolation");
+  s.geodesics.shortcutReport = p.getBool("geodesic_shortcut_report");
   o.normalEntropy = p.getDouble("normal_entropy");
   o.normalEntropyScale = p.getDouble("normal_entropy_scale");
   if (p.given("covariates_file")) {
@@ -697,6 +734,12 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
   x.integer("keep_checkpoints", s.keepCheckpoints);
   x.num("narrow_band", im.narrowBand);
   x.tag("domain_type", s.domainType);
+  x.flag("geodesics_enabled", s.geodesics.enabled);
+  x.num("geodesic_remesh_percent", s.geodesics.remeshPercent);
+  x.num("geodesic_radius_factor", s.geodesics.radiusFactor);
+  x.integer("geodesic_vertices_per_particle", s.geodesics.verticesPerParticle);
+  x.tag("geodesic_interpolation", s.geodesics.interpolation);
+  x.flag("geodesic_shortcut_report", s.geodesics.shortcutReport);
   // constraints
   bool anyPlane = false, anySphere = false;
   std::vector<int> planeCounts, sphereCounts;

@@ -13,10 +13,12 @@
 #include "pssm/Common/Threads.h"
 #include "pssm/IO/ImageIO.h"
 #include "pssm/IO/ParticleFile.h"
+#include "GeodesicSetup.h"
 #include "RunSetup.h"
 #include "pssm/Optimize/Checkpoint.h"
 #include "pssm/Optimize/DomainRegistry.h"
 #include "pssm/Optimize/Schedule.h"
+#include "pssm/Particles/GeodesicSurfaceDomain.h"
 
 namespace fs = std::filesystem;
 
@@ -213,9 +215,41 @@ RunSummary Run<D>::execute() {
   sum.finalSamplingEnergy = res.last.samplingEnergy;
   sum.finalCorrespondenceEnergy = res.last.correspondenceEnergy;
   sum.finalAlpha = res.last.alpha;
+  sum.finalMeanSigma = res.last.meanSigma;
+  sum.finalUpdates = res.last.updates;
+  sum.finalIntrinsicUpdates = res.last.intrinsicUpdates;
   sum.interrupted = res.interrupted;
   sum.notConverged = res.notConverged;
   if (res.interrupted) return sum;
+  if constexpr (D == 3) {
+    for (int dom = 0; dom < system_->numDomains() && (s_.geodesics.enabled || s_.geodesics.shortcutReport); ++dom) {
+      const SurfaceDomain<3>& domain = system_->domain(dom);
+      const auto* g = dynamic_cast<const GeodesicSurfaceDomain*>(&domain);
+      std::shared_ptr<GeodesicSurfaceDomain> built;  // geodesic_shortcut_report on a Euclidean run
+      if (!g) {
+        const std::shared_ptr<const SurfaceDomain<3>> view(std::shared_ptr<const SurfaceDomain<3>>(), &domain);
+        built = detail::withGeodesics(view, s_.inputs[std::size_t(dom)], s_,
+                                      system_->numParticles(dom % system_->domainsPerShape()));
+        g = built.get();
+      }
+      RunSummary::GeodesicDomainSummary gs;
+      const GeodesicDomainInfo& i = g->info();
+      gs.vertices = i.vertices;
+      gs.tableRadius = i.maxDistance;
+      gs.range = i.range;
+      gs.meanEdge = i.meanEdge;
+      gs.buildSeconds = i.buildSeconds;
+      gs.pairs = i.storedPairs;
+      gs.lookupBytes = i.lookupBytes;
+      std::vector<double> radii = schedule.optimizer().state().sigma[std::size_t(dom)];
+      for (double& r : radii) r *= s_.schedule.optimizer.neighborhoodToSigma;
+      const auto gap = g->gapInteractions(system_->localPositions(dom), radii, built == nullptr);
+      gs.interactions = gap.interactions;
+      gs.acrossGap = gap.acrossGap;
+      gs.acrossGapUsed = gap.acrossGapUsed;
+      sum.geodesics.push_back(gs);
+    }
+  }
   progress.finish();
   detail::writeParticleFiles<D>(*system_, s_.inputs, s_.outputDir, s_.outputPointsPrefix, &sum.localFiles, &sum.worldFiles);
   detail::writeTransforms<D>(*system_, (fs::path(s_.outputDir) / s_.outputTransformFile).string());

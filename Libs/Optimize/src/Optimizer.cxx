@@ -202,10 +202,16 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
     // per-particle caches for this sweep (updated when a particle moves)
     std::vector<Point> normals(static_cast<std::size_t>(n));
     std::vector<double> mc(std::size_t(n), 0.0);
+    // Domains whose distance needs located points (geodesic): each particle's key, from its
+    // position only (so a resumed run locates exactly as the uninterrupted one).
+    const bool keyed = domain.locatesPoints();
+    const double range = keyed ? domain.intrinsicRange() : 0.0;
+    std::vector<int> keys(keyed ? std::size_t(n) : 0, -1);
     for (int i = 0; i < n; ++i) {
       const Point x = system_.localPosition(dom, i);
       normals[std::size_t(i)] = domain.normal(x);
       if (curv) mc[std::size_t(i)] = domain.curvatureMagnitude(x);
+      if (keyed) keys[std::size_t(i)] = domain.locateKey(x);
     }
     auto& sig = state_.sigma[std::size_t(dom)];
     auto& ts = state_.timeStep[std::size_t(dom)];
@@ -218,13 +224,21 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
       const Point ni = normals[std::size_t(i)];
       const double kappaI = curv ? curvatureScale(mc[std::size_t(i)], phase.curvatureStrength, lo, hi) : 1.0;
       double sigma0 = sig[std::size_t(i)] > 1e-6 ? sig[std::size_t(i)] : 5.0 * spacing / 3.0;
-      auto gather = [&](double radius) {
+      // xKey >= 0: this update uses the domain's intrinsic distance
+      int xKey = -1;
+      // Geodesic neighbourhoods are cut at the domain's range; a particle with no neighbour within
+      // it (early split rounds: few particles) uses Euclidean distances for this update.
+      auto collect = [&](double radius) {
         system_.neighbors(dom, i, radius, found);
         nbs.clear();
         for (const auto& f : found) {
           SamplingNeighbor<D> nb;
           nb.index = f.index;
           nb.position = system_.localPosition(dom, f.index);
+          if (xKey >= 0) {  // refine the Euclidean candidates by the intrinsic distance
+            nb.key = keys[std::size_t(f.index)];
+            if (!(entropy.offset(x, xKey, nb).squaredNorm() < radius * radius)) continue;
+          }
           nb.weight = angularWeight<D>(ni, normals[std::size_t(f.index)], options_.flatCutoff);
           nb.kappa = curv ? curvatureScale(0.5 * (mc[std::size_t(i)] + mc[std::size_t(f.index)]),
                                            phase.curvatureStrength, lo, hi)
@@ -247,22 +261,32 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
           if (nb.weight > 0) return true;
         return false;
       };
+      auto gather = [&](double radius) {
+        xKey = keyed ? keys[std::size_t(i)] : -1;
+        if (xKey < 0) return collect(radius);
+        collect(std::min(radius, range));
+        if (radius > range && !hasWeight()) {
+          xKey = -1;
+          collect(radius);
+        }
+      };
       double radius = std::min(rMax, options_.neighborhoodToSigma * sigma0 / (curv ? kappaI / 1.3 : 1.0));
       gather(radius);
       while (!hasWeight() && radius < rMax) {
         radius = std::min(rMax, 2 * radius);
         gather(radius);
       }
-      double sigma = hasWeight() ? entropy.estimateSigma(x, nbs, sigma0) : radius / options_.neighborhoodToSigma;
+      double sigma = hasWeight() ? entropy.estimateSigma(x, nbs, sigma0, xKey) : radius / options_.neighborhoodToSigma;
       if (hasWeight() && options_.neighborhoodToSigma * sigma > 1.05 * radius && radius < rMax) {
         radius = std::min(rMax, options_.neighborhoodToSigma * sigma);
         gather(radius);
-        sigma = entropy.estimateSigma(x, nbs, sigma);
+        sigma = entropy.estimateSigma(x, nbs, sigma, xKey);
       }
       sig[std::size_t(i)] = sigma;
       slot.sigmaSum += sigma;
       ++slot.visited;
-      const auto ev = entropy.evaluate(x, nbs, sigma);
+      if (xKey >= 0) ++slot.intrinsic;
+      const auto ev = entropy.evaluate(x, nbs, sigma, xKey);
       slot.energy += ev.energy;
       const Point gc = corrGradient_[std::size_t(dom)][std::size_t(i)];
       const MatrixD<D>& hc = corrModel_[std::size_t(dom)][std::size_t(i)];
@@ -289,7 +313,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
             continue;
           }
           const Point delta = res.position - x;
-          const double e1 = entropy.energy(res.position, nbs, sigma) +
+          const double e1 = entropy.energy(res.position, nbs, sigma, xKey >= 0 ? domain.locateKey(res.position) : -1) +
                             phase.weight * (gc.dot(delta) + 0.5 * delta.dot(hc * delta));
           if (e1 - ev.energy <= options_.armijo * g0.dot(delta) && delta.squaredNorm() > 0) {
             accepted = res.position;
@@ -314,7 +338,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
           break;
         }
         const Point delta = res.position - x;
-        const double e1 = entropy.energy(res.position, nbs, sigma) +
+        const double e1 = entropy.energy(res.position, nbs, sigma, xKey >= 0 ? domain.locateKey(res.position) : -1) +
                           phase.weight * (gc.dot(delta) + 0.5 * delta.dot(hc * delta));
         if (e1 < ev.energy) {
           accepted = res.position;
@@ -340,6 +364,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
         system_.setLocalPosition(dom, i, accepted);
         normals[std::size_t(i)] = domain.normal(accepted);
         if (curv) mc[std::size_t(i)] = domain.curvatureMagnitude(accepted);
+        if (keyed) keys[std::size_t(i)] = domain.locateKey(accepted);
       }
     }
     const double meanTime = std::max(1.0, timeCount ? timeSum / timeCount : 1.0);
@@ -372,9 +397,12 @@ int Optimizer<D>::run(const PhaseSettings& phase, const Observer& observer) {
       visited += sl.visited;
       moved += sl.moved;
       rec.rejected += sl.rejected;
+      rec.intrinsicUpdates += sl.intrinsic;
     }
+    rec.updates = visited;
     rec.meanStep = moved ? stepSum / double(moved) : 0.0;
     const double meanSigma = visited ? sigmaSum / double(visited) : 0.0;
+    rec.meanSigma = meanSigma;
     // mean move of every free particle (resting ones count 0) relative to the kernel width
     const double relativeMove = meanSigma > 0 ? stepSum / double(visited) / meanSigma : 0.0;
     rec.totalEnergy = rec.samplingEnergy + phase.weight * rec.correspondenceEnergy;

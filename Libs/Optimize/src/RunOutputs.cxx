@@ -113,7 +113,19 @@ void writeSummary(const std::string& path, const Parameters& params, const RunSu
   Json notConverged = Json::array();
   for (const ConvergenceIssue& c : s.notConverged)
     notConverged.push_back({{"what", c.what}, {"where", c.detail}, {"count", c.count}});
-  const Json summary = {{"parameters", parameters},
+  Json geodesics = Json::array();
+  for (const auto& g : s.geodesics)
+    geodesics.push_back({{"vertices", g.vertices},
+                         {"table_radius", number(g.tableRadius)},
+                         {"range", number(g.range)},
+                         {"mean_edge", number(g.meanEdge)},
+                         {"stored_pairs", g.pairs},
+                         {"lookup_mib", number(double(g.lookupBytes) / 1048576.0)},
+                         {"build_seconds", number(g.buildSeconds)},
+                         {"final_interactions", g.interactions},
+                         {"final_pairs_across_gaps", g.acrossGap},
+                         {"final_interactions_across_gaps", g.acrossGapUsed}});
+  Json summary = {{"parameters", parameters},
                         {"dimension", s.dimension},
                         {"shapes", s.shapes},
                         {"domains_per_shape", s.domainsPerShape},
@@ -125,7 +137,13 @@ void writeSummary(const std::string& path, const Parameters& params, const RunSu
                         {"final_correspondence_energy", number(s.finalCorrespondenceEnergy)},
                         {"final_alpha", number(s.finalAlpha)},
                         {"final_coverage", number(s.finalCoverage)},
+                        {"final_mean_sigma", number(s.finalMeanSigma)},
                         {"not_converged", notConverged}};
+  if (!s.geodesics.empty()) {
+    summary["geodesics"] = geodesics;
+    summary["final_geodesic_update_fraction"] =
+        number(s.finalUpdates ? double(s.finalIntrinsicUpdates) / double(s.finalUpdates) : 0.0);
+  }
   // Strings that are not valid UTF-8 (a file name in another encoding) get U+FFFD rather than
   // failing the run at its last step; valid UTF-8 is kept as is (no \u escapes).
   const std::string text = summary.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";

@@ -1,5 +1,7 @@
 #include "RunSetup.h"
 
+#include "GeodesicSetup.h"
+
 #include "RunOutputs.h"
 
 #include "pssm/Common/Exceptions.h"
@@ -26,6 +28,13 @@ std::unique_ptr<ParticleSystem<D>> buildParticleSystem(const OptimizeSettings& s
       throw InvalidArgument(input + ": cutting planes and spheres need 3D distance transforms");
     }
     domain->setConstraints(cs);
+    if (s.geodesics.enabled) {
+      if constexpr (D == 3) {
+        domain = withGeodesics(domain, input, s, s.schedule.numberOfParticles[std::size_t(dom % dps)]);
+      } else {
+        throw InvalidArgument(s.parameterFile + ": <geodesics_enabled> needs 3D domains (" + input + " is 2D)");
+      }
+    }
     system->setDomain(dom, domain);
   }
   auto perShape = [&](const std::string& file, const char* what) {

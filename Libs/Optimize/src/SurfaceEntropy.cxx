@@ -11,7 +11,7 @@ struct Sums {
 }  // namespace
 
 template <unsigned D>
-double SurfaceEntropy<D>::estimateSigma(const Point& x, const Neighbors& neighbors, double sigma0) const {
+double SurfaceEntropy<D>::estimateSigma(const Point& x, const Neighbors& neighbors, double sigma0, int xKey) const {
   const double lo = options_.minSigma, hi = options_.maxSigma;
   double sigma = std::min(std::max(sigma0, lo), hi);
   // squared scaled distances, computed once
@@ -19,9 +19,9 @@ double SurfaceEntropy<D>::estimateSigma(const Point& x, const Neighbors& neighbo
   bool any = false;
   for (size_t j = 0; j < neighbors.size(); ++j) {
     const auto& nb = neighbors[j];
-    const double d = nb.kappa * offset(x, nb).norm();
-    d2[j] = d * d;
-    any = any || (nb.weight > 0 && d > 0);
+    const double d = nb.kappa * offset(x, xKey, nb).norm();
+    d2[j] = d * d;  // +infinity beyond the intrinsic range: exp(-inf) = 0, and skipped below
+    any = any || (nb.weight > 0 && d > 0 && std::isfinite(d));
   }
   if (!any) return sigma;
   const double M = options_.kernelDimension;
@@ -30,7 +30,7 @@ double SurfaceEntropy<D>::estimateSigma(const Point& x, const Neighbors& neighbo
     const double inv = 1.0 / (2 * s * s);
     for (size_t j = 0; j < neighbors.size(); ++j) {
       const double w = neighbors[j].weight;
-      if (w <= 0) continue;
+      if (w <= 0 || !std::isfinite(d2[j])) continue;
       const double e = w * std::exp(-d2[j] * inv);
       r.a += e;
       r.b += e * d2[j];
@@ -64,7 +64,7 @@ double SurfaceEntropy<D>::estimateSigma(const Point& x, const Neighbors& neighbo
 
 template <unsigned D>
 typename SurfaceEntropy<D>::Evaluation SurfaceEntropy<D>::evaluate(const Point& x, const Neighbors& neighbors,
-                                                                   double sigma) const {
+                                                                   double sigma, int xKey) const {
   Evaluation ev;
   const double inv = 1.0 / (2 * sigma * sigma);
   double a = 0, kappaSum = 0;
@@ -74,7 +74,8 @@ typename SurfaceEntropy<D>::Evaluation SurfaceEntropy<D>::evaluate(const Point& 
     kappaSum += nb.kappa;
     ++count;
     if (nb.weight <= 0) continue;
-    const Point o = offset(x, nb);
+    const Point o = offset(x, xKey, nb);
+    if (!std::isfinite(o[0])) continue;  // beyond the intrinsic range: no interaction
     const double k = nb.kappa;
     const double e = nb.weight * k * std::exp(-k * k * o.squaredNorm() * inv);
     a += e;
@@ -89,13 +90,14 @@ typename SurfaceEntropy<D>::Evaluation SurfaceEntropy<D>::evaluate(const Point& 
 }
 
 template <unsigned D>
-double SurfaceEntropy<D>::energy(const Point& x, const Neighbors& neighbors, double sigma) const {
+double SurfaceEntropy<D>::energy(const Point& x, const Neighbors& neighbors, double sigma, int xKey) const {
   const double inv = 1.0 / (2 * sigma * sigma);
   double a = 0;
   for (const auto& nb : neighbors) {
     if (nb.weight <= 0) continue;
     const double k = nb.kappa;
-    a += nb.weight * k * std::exp(-k * k * offset(x, nb).squaredNorm() * inv);
+    const double o2 = offset(x, xKey, nb).squaredNorm();
+    if (std::isfinite(o2)) a += nb.weight * k * std::exp(-k * k * o2 * inv);
   }
   return std::log(options_.densityEpsilon + a);
 }

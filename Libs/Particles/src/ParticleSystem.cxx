@@ -241,7 +241,7 @@ void ParticleSystem<D>::neighbors(int dom, int i, double radius, std::vector<Nei
   checkParticle(dom, i);
   grids_[std::size_t(dom)].query(localPosition(dom, i), radius, i, out);
   const auto& domain = *domains_[std::size_t(dom)];
-  if (!domain.euclidean()) domain.refineNeighbors(localPosition(dom, i), radius, local_[std::size_t(dom)], out);
+  if (!domain.euclidean() && !domain.locatesPoints()) domain.refineNeighbors(localPosition(dom, i), radius, local_[std::size_t(dom)], out);
 }
 
 template <unsigned D>
@@ -249,7 +249,7 @@ void ParticleSystem<D>::neighbors(int dom, int i, double radius, std::vector<Nei
   checkParticle(dom, i);
   grids_[std::size_t(dom)].queryAdapting(localPosition(dom, i), radius, i, out);
   const auto& domain = *domains_[std::size_t(dom)];
-  if (!domain.euclidean()) domain.refineNeighbors(localPosition(dom, i), radius, local_[std::size_t(dom)], out);
+  if (!domain.euclidean() && !domain.locatesPoints()) domain.refineNeighbors(localPosition(dom, i), radius, local_[std::size_t(dom)], out);
 }
 
 template <unsigned D>

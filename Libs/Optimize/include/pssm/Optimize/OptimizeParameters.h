@@ -29,6 +29,16 @@ struct SphereSpec {
   double radius = 1.0;
 };
 
+/// Geodesic particle interactions (geodesics_enabled; docs/algorithms/geodesic-interactions.md).
+struct GeodesicSettings {
+  bool enabled = false;
+  double remeshPercent = 100;       ///< decimate the geodesic mesh to this percentage (< 100)
+  double radiusFactor = 2.0;        ///< table radius in predicted final kernel supports
+  int verticesPerParticle = 8;      ///< decimation target per final particle (0: never)
+  std::string interpolation = "trilateration";  ///< or "two_layer"
+  bool shortcutReport = false;      ///< count pairs across gaps at the end, also without geodesics
+};
+
 /// Everything the file layer (OptimizeRun.h) needs: the files, the domain kind, and the
 /// schedule's plain options (Schedule.h), resolved and checked.
 struct OptimizeSettings {
@@ -40,6 +50,7 @@ struct OptimizeSettings {
   std::string transformFile, prefixTransformFile;
   std::string domainType = "image";      ///< DomainRegistry.h name
   ImplicitDomainOptions implicitDomain;  ///< options of "image" domains
+  GeodesicSettings geodesics;
   // outputs
   std::string outputDir;
   std::string outputTransformFile = "transform";

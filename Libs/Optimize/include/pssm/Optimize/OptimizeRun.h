@@ -37,6 +37,18 @@ struct RunSummary {
   long totalIterations = 0;
   double finalCoverage = 0;   ///< worst domain's coverage of the final particles
   int finalCoverageDomain = -1;
+  double finalMeanSigma = 0;  ///< mean kernel width of the last iteration
+  /// geodesics_enabled or geodesic_shortcut_report: per domain, the table and, on the final
+  /// particles, the interactions across gaps (GeodesicSurfaceDomain::gapInteractions with each
+  /// particle's neighbourhood radius of the last iteration).
+  struct GeodesicDomainSummary {
+    int vertices = 0;
+    double tableRadius = 0, range = 0, meanEdge = 0, buildSeconds = 0;
+    long long pairs = 0, lookupBytes = 0;
+    long long interactions = 0, acrossGap = 0, acrossGapUsed = 0;
+  };
+  std::vector<GeodesicDomainSummary> geodesics;
+  long finalUpdates = 0, finalIntrinsicUpdates = 0;  ///< last iteration: updates, of those geodesic
   bool interrupted = false;  ///< stopAfterIterations reached
   std::vector<ConvergenceIssue> notConverged;  ///< solver statuses that did not hold
   std::vector<std::string> localFiles, worldFiles;

@@ -84,6 +84,9 @@ struct IterationRecord {
   bool procrustesRan = false;       ///< Procrustes aligned the shapes before this iteration
   bool procrustesConverged = true;  ///< ... and its iteration converged
   bool converged = false;           ///< the early-stop criterion fired after this iteration
+  double meanSigma = 0;             ///< mean kernel width of the particles updated
+  long updates = 0;                 ///< particle updates (free particles visited)
+  long intrinsicUpdates = 0;        ///< of those, updates with the domain's intrinsic (geodesic) distance
 };
 
 struct OptimizerOptions {
@@ -127,7 +130,7 @@ public:
 private:
   struct ShapeSlot {
     double energy = 0, stepSum = 0, sigmaSum = 0;
-    long moved = 0, rejected = 0, visited = 0;
+    long moved = 0, rejected = 0, visited = 0, intrinsic = 0;
   };
   void ensureStateSizes();
   void beforeIteration(const PhaseSettings& phase, int t, IterationRecord& rec);

@@ -26,6 +26,8 @@ struct SamplingNeighbor {
   double weight = 1.0;  ///< angular weight in [0, 1] (virtual particles: their own weight)
   double kappa = 1.0;   ///< curvature scale of the pair (1 = none)
   int index = -1;       ///< particle index in its domain; -1 for a virtual particle
+  /// SurfaceDomain::locateKey of `position` (-1: Euclidean offset for this pair).
+  int key = -1;
 };
 
 struct SurfaceEntropyOptions {
@@ -48,20 +50,28 @@ public:
   /// distanceOffset() (not owned). Virtual particles (index -1) always use Euclidean offsets:
   /// they are mirror images off the surface.
   explicit SurfaceEntropy(SurfaceEntropyOptions options = {}, const SurfaceDomain<D>* domain = nullptr)
-      : options_(options), distance_(domain && !domain->euclidean() ? domain : nullptr) {}
+      : options_(options),
+        distance_(domain && !domain->euclidean() ? domain : nullptr),
+        locates_(distance_ && distance_->locatesPoints()) {}
 
   const SurfaceEntropyOptions& options() const { return options_; }
 
-  /// o_ij = grad_xi(d_ij^2 / 2) (Euclidean: xi - xj, else the domain's).
-  Point offset(const Point& xi, const SamplingNeighbor<D>& nb) const {
-    return distance_ && nb.index >= 0 ? distance_->distanceOffset(xi, nb.position) : Point(xi - nb.position);
+  /// o_ij = grad_xi(d_ij^2 / 2) (Euclidean: xi - xj, else the domain's). On a domain that
+  /// locatesPoints(), `xKey` is its locateKey of xi and the domain's distance is used only when
+  /// both keys are >= 0 (else Euclidean); the offset is infinite when the pair is beyond the
+  /// domain's intrinsic range, and such a pair has no weight. Other domains ignore the keys.
+  Point offset(const Point& xi, int xKey, const SamplingNeighbor<D>& nb) const {
+    if (!distance_ || nb.index < 0) return xi - nb.position;
+    if (!locates_) return distance_->distanceOffset(xi, nb.position);
+    return xKey >= 0 && nb.key >= 0 ? distance_->distanceOffset(xi, xKey, nb.position, nb.key) : Point(xi - nb.position);
   }
+  Point offset(const Point& xi, const SamplingNeighbor<D>& nb) const { return offset(xi, -1, nb); }
 
   /// Kernel width maximising the local Parzen likelihood
   ///   L(s) = log(sum_j w_j exp(-k_j^2 d_j^2 / (2 s^2))) - M log s
   /// by safeguarded Newton on B - M s^2 A = 0 (A = sum w e, B = sum w (k d)^2 e), from `sigma0`.
   /// Returns sigma0 clamped when there is no neighbour with positive weight.
-  double estimateSigma(const Point& x, const Neighbors& neighbors, double sigma0) const;
+  double estimateSigma(const Point& x, const Neighbors& neighbors, double sigma0, int xKey = -1) const;
 
   struct Evaluation {
     double energy = 0;
@@ -69,13 +79,14 @@ public:
     double maxStep = 0;  ///< largest step the term considers safe
   };
   /// Energy, gradient and safe step at x for a fixed sigma.
-  Evaluation evaluate(const Point& x, const Neighbors& neighbors, double sigma) const;
+  Evaluation evaluate(const Point& x, const Neighbors& neighbors, double sigma, int xKey = -1) const;
   /// Energy only (trial positions of the step control).
-  double energy(const Point& x, const Neighbors& neighbors, double sigma) const;
+  double energy(const Point& x, const Neighbors& neighbors, double sigma, int xKey = -1) const;
 
 private:
   SurfaceEntropyOptions options_;
   const SurfaceDomain<D>* distance_;
+  bool locates_;
 };
 
 /// Curvature scale kappa(mc) = 1 + rho clamp((mc - lo)/(hi - lo), 0, 1) (notes §4.7; clamped so that

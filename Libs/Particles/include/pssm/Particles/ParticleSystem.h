@@ -108,7 +108,9 @@ public:
 
   // ---- neighbourhoods ----------------------------------------------------------------------
   /// Particles of domain dom within `radius` of particle i (excluding i), sorted by index, in the
-  /// domain's distance (SurfaceDomain::refineNeighbors; Euclidean by default).
+  /// domain's distance (SurfaceDomain::refineNeighbors; Euclidean by default). A domain that
+  /// locatesPoints() gets the Euclidean candidates (a superset: intrinsic >= Euclidean); the
+  /// caller refines them with located keys (the optimizer does).
   void neighbors(int dom, int i, double radius, std::vector<Neighbor>& out) const;
   /// Same answer; the non-const overload also tunes the domain's grid cell size to the radii
   /// asked for (HashGrid::queryAdapting), so the optimizer never has to. Safe concurrently for

@@ -7,6 +7,7 @@
 // read-only after construction.
 //
 // Positions are in the domain's own (local, image physical) coordinates.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -63,7 +64,8 @@ public:
   /// True when distance() is the Euclidean |a - b| (the optimizer then skips the calls below).
   virtual bool euclidean() const { return true; }
   /// Distance between two surface points; Euclidean here, geodesic for domains that know it.
-  /// Must never be shorter than the Euclidean distance (the neighbour search relies on it).
+  /// Not shorter than the Euclidean distance (the neighbour search takes its candidates within
+  /// the Euclidean radius), up to the domain's interpolation error.
   virtual double distance(const Point& a, const Point& b) const { return (a - b).norm(); }
   /// grad_a (distance(a, b)^2 / 2), whose length is distance(a, b): a - b when Euclidean,
   /// d grad_a d for a geodesic distance. The sampling entropy's pair offset.
@@ -73,6 +75,25 @@ public:
   /// distance() < radius and sets their distance (the order stays). Euclidean: unchanged.
   virtual void refineNeighbors(const Point& x, double radius, const PositionsD<D>& positions,
                                std::vector<Neighbor>& found) const {}
+  /// Intrinsic distances that need the points located on a surface mesh (GeodesicSurfaceDomain):
+  /// the optimizer then locates each particle once (locateKey), passes the keys to the keyed
+  /// distanceOffset and does the refinement of the neighbour query itself; ParticleSystem's
+  /// neighbour query leaves the Euclidean candidates unrefined (refineNeighbors is for others).
+  virtual bool locatesPoints() const { return false; }
+  /// Where x lies on the surface its distances are computed on (a face index), or -1 when it
+  /// cannot be located (then the Euclidean offset is used for it). Domains that do not locate
+  /// points return 0. Deterministic: a function of x only.
+  virtual int locateKey(const Point& x) const { return 0; }
+  /// distanceOffset for located points (keys from locateKey, both >= 0). An infinite vector when
+  /// the pair is farther than intrinsicRange() (not known). Default: the unkeyed form.
+  virtual Point distanceOffset(const Point& a, int keyA, const Point& b, int keyB) const {
+    return distanceOffset(a, b);
+  }
+  /// Intrinsic distances are complete up to this distance: a pair closer than it is never
+  /// reported as unknown. The optimizer cuts a particle's neighbourhood at it; a particle with
+  /// no neighbour within it uses Euclidean distances for that update (early split rounds with
+  /// few particles). +infinity by default.
+  virtual double intrinsicRange() const { return std::numeric_limits<double>::infinity(); }
 
   /// Inside the sampled region (image bounds and narrow band for implicit domains).
   virtual bool isInside(const Point& x) const = 0;

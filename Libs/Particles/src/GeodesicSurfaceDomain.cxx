@@ -1,0 +1,291 @@
+#include "pssm/Particles/GeodesicSurfaceDomain.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <limits>
+
+#include "pssm/Common/Exceptions.h"
+#include "pssm/Mesh/ClosestPointTree.h"
+#include "pssm/Mesh/GeodesicTable.h"
+#include "pssm/Mesh/MeshFIM.h"
+
+namespace pssm {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A face in its own plane: corner 0 at the origin, corner 1 on +x (axes u, v in 3D).
+struct FaceFrame {
+  Eigen::Vector3d origin, u, v;
+  Eigen::Vector2d q1, q2;
+  Eigen::Matrix2d sourceInverse;  // inverse of the rows 2 q_k^T (virtual source)
+  Eigen::Matrix2d baryInverse;    // inverse of the columns (q1, q2) (barycentrics)
+  bool wellConditioned = false;
+
+  Eigen::Vector2d coords(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d r = p - origin;
+    return {r.dot(u), r.dot(v)};
+  }
+  Eigen::Vector3d lift(const Eigen::Vector2d& w) const { return w.x() * u + w.y() * v; }
+  // Barycentrics of an in-plane point (corner weights 0, 1, 2), unclamped.
+  Eigen::Vector3d bary(const Eigen::Vector2d& y) const {
+    const Eigen::Vector2d l = baryInverse * y;
+    return {1.0 - l.x() - l.y(), l.x(), l.y()};
+  }
+  // The virtual source: the in-plane point at distance d_k from corner k (least-squares in the
+  // differences of the circle equations; exact when the distances are those of a point source).
+  Eigen::Vector2d source(const double d[3]) const {
+    Eigen::Vector2d rhs(d[0] * d[0] - d[1] * d[1] + q1.squaredNorm(), d[0] * d[0] - d[2] * d[2] + q2.squaredNorm());
+    return sourceInverse * rhs;
+  }
+};
+
+FaceFrame frameOf(const TriangleMesh& m, int f) {
+  const Eigen::Vector3d p0 = m.V.row(m.F(f, 0)), p1 = m.V.row(m.F(f, 1)), p2 = m.V.row(m.F(f, 2));
+  const Eigen::Vector3d e1 = p1 - p0, e2 = p2 - p0, nrm = e1.cross(e2);
+  FaceFrame fr;
+  fr.origin = p0;
+  const double l1 = e1.norm();
+  fr.u = l1 > 0 ? Eigen::Vector3d(e1 / l1) : Eigen::Vector3d::UnitX();
+  fr.v = nrm.norm() > 0 ? Eigen::Vector3d(nrm.cross(e1).normalized()) : Eigen::Vector3d::UnitY();
+  fr.q1 = Eigen::Vector2d(l1, 0);
+  fr.q2 = Eigen::Vector2d(e2.dot(fr.u), e2.dot(fr.v));
+  Eigen::Matrix2d S;
+  S.row(0) = 2 * fr.q1.transpose();
+  S.row(1) = 2 * fr.q2.transpose();
+  Eigen::Matrix2d B;
+  B.col(0) = fr.q1;
+  B.col(1) = fr.q2;
+  const double scale = e1.squaredNorm() + e2.squaredNorm();
+  fr.wellConditioned = scale > 0 && std::abs(S.determinant()) > 1e-10 * scale && nrm.norm() > 1e-12 * scale;
+  fr.sourceInverse = fr.wellConditioned ? Eigen::Matrix2d(S.inverse()) : Eigen::Matrix2d(Eigen::Matrix2d::Zero());
+  fr.baryInverse = fr.wellConditioned ? Eigen::Matrix2d(B.inverse()) : Eigen::Matrix2d(Eigen::Matrix2d::Zero());
+  return fr;
+}
+
+struct Entry {
+  int column;
+  float distance;
+};
+
+}  // namespace
+
+struct GeodesicSurfaceDomain::Impl {
+  TriangleMesh mesh;
+  ClosestPointTree tree;
+  std::vector<FaceFrame> frames;
+  std::vector<long long> rowStart;  // per vertex, into entries
+  std::vector<Entry> entries;       // both halves of the table, each row sorted by column
+  GeodesicDomainOptions options;
+  GeodesicDomainInfo info;
+
+  double lookup(int i, int j) const {
+    if (i == j) return 0.0;
+    const Entry* b = entries.data() + rowStart[std::size_t(i)];
+    const Entry* e = entries.data() + rowStart[std::size_t(i) + 1];
+    const Entry* it = std::lower_bound(b, e, j, [](const Entry& x, int c) { return x.column < c; });
+    return it != e && it->column == j ? double(it->distance) : kInf;
+  }
+
+  Point offset(const Point& a, int fa, const Point& b, int fb) const {
+    if (fa == fb) return a - b;  // inside one face the surface is a plane
+    const FaceFrame& A = frames[std::size_t(fa)];
+    const FaceFrame& B = frames[std::size_t(fb)];
+    double d[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        d[i][j] = lookup(mesh.F(fa, i), mesh.F(fb, j));
+        if (!std::isfinite(d[i][j])) return Point::Constant(kInf);  // beyond the table: far
+      }
+    const Eigen::Vector2d y2 = B.coords(b), x2 = A.coords(a);
+    const bool trilaterate = options.interpolation == GeodesicInterpolation::Trilateration;
+    double toY[3];
+    if (trilaterate && B.wellConditioned) {
+      for (int i = 0; i < 3; ++i) toY[i] = (B.source(d[i]) - y2).norm();
+    } else {
+      const Eigen::Vector3d w = B.wellConditioned ? B.bary(y2) : Eigen::Vector3d::Constant(1.0 / 3);
+      for (int i = 0; i < 3; ++i) toY[i] = w[0] * d[i][0] + w[1] * d[i][1] + w[2] * d[i][2];
+    }
+    Point off;
+    double dist;
+    if (!A.wellConditioned) {  // a sliver: the mean distance along the chord
+      dist = (toY[0] + toY[1] + toY[2]) / 3.0;
+      const Point chord = a - b;
+      off = chord.norm() > 0 ? Point(chord.normalized() * dist) : Point(Point::Zero());
+    } else if (trilaterate) {
+      const Eigen::Vector2d g = x2 - A.source(toY);  // from the virtual source to x: d grad d
+      dist = g.norm();
+      off = A.lift(g);
+    } else {
+      const Eigen::Vector3d l = A.bary(x2);
+      dist = l[0] * toY[0] + l[1] * toY[1] + l[2] * toY[2];
+      // gradient of the linear interpolant sum_i l_i(x) toY_i in the face plane
+      const Eigen::Vector2d g1 = A.baryInverse.row(0).transpose(), g2 = A.baryInverse.row(1).transpose();
+      const Eigen::Vector2d grad = (toY[1] - toY[0]) * g1 + (toY[2] - toY[0]) * g2;
+      // the interpolant's gradient is not a unit vector: keep its direction, with the length d
+      // (the sampling entropy reads |offset| as the distance)
+      off = grad.norm() > 0 ? Point(dist * A.lift(grad.normalized())) : Point(a - b);
+    }
+    (void)dist;
+    return off;
+  }
+};
+
+GeodesicSurfaceDomain::GeodesicSurfaceDomain(std::shared_ptr<const SurfaceDomain<3>> inner,
+                                             const TriangleMesh& surface, const GeodesicDomainOptions& options,
+                                             const std::string& subject)
+    : inner_(std::move(inner)) {
+  if (!inner_) throw InvalidArgument(subject + ": geodesic domain without a domain");
+  if (!(options.maxDistance > 0) || !std::isfinite(options.maxDistance))
+    throw InvalidArgument(subject + ": geodesic table radius must be positive and finite (got " +
+                          std::to_string(options.maxDistance) + ")");
+  if (surface.numFaces() == 0 || surface.numVertices() < 3)
+    throw InvalidArgument(subject + ": geodesic distances need a surface mesh with faces (the mesh is empty)");
+  setConstraints(inner_->constraints());
+  const auto t0 = std::chrono::steady_clock::now();
+  auto impl = std::make_unique<Impl>();
+  impl->mesh = surface;
+  impl->options = options;
+  const TriangleMesh& m = impl->mesh;
+  try {
+    impl->tree = ClosestPointTree(m);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(subject + ": geodesic surface mesh: " + e.what());
+  }
+  GeodesicDomainInfo& info = impl->info;
+  info.vertices = m.numVertices();
+  info.faces = m.numFaces();
+  info.maxDistance = options.maxDistance;
+  double edgeSum = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    impl->frames.push_back(frameOf(m, f));
+    for (int k = 0; k < 3; ++k) {
+      const double e = (m.V.row(m.F(f, k)) - m.V.row(m.F(f, (k + 1) % 3))).norm();
+      edgeSum += e;
+      info.maxEdge = std::max(info.maxEdge, e);
+    }
+  }
+  info.meanEdge = edgeSum / (3.0 * m.numFaces());
+  info.range = std::max(0.0, 0.9 * options.maxDistance - 2 * info.maxEdge);
+  std::unique_ptr<MeshFIM> fim;
+  try {
+    fim = std::make_unique<MeshFIM>(m);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(subject + ": geodesic surface mesh: " + e.what());
+  }
+  {
+    const GeodesicTable table = GeodesicTable::build(*fim, options.maxDistance);
+    info.storedPairs = static_cast<long long>(table.numStoredPairs());
+    info.tableBytes = static_cast<long long>(table.memoryBytes());
+    info.unconvergedRows = table.unconvergedRows();
+    const int n = table.numVertices();
+    std::vector<long long> count(std::size_t(n) + 1, 0);
+    for (int i = 0; i < n; ++i)
+      table.forEachInRow(i, [&](int j, double) {
+        ++count[std::size_t(i)];
+        ++count[std::size_t(j)];
+      });
+    impl->rowStart.assign(std::size_t(n) + 1, 0);
+    for (int i = 0; i < n; ++i) impl->rowStart[std::size_t(i) + 1] = impl->rowStart[std::size_t(i)] + count[std::size_t(i)];
+    impl->entries.resize(std::size_t(impl->rowStart.back()));
+    std::vector<long long> fill(impl->rowStart.begin(), impl->rowStart.end() - 1);
+    for (int i = 0; i < n; ++i)
+      table.forEachInRow(i, [&](int j, double d) {
+        impl->entries[std::size_t(fill[std::size_t(i)]++)] = {j, float(d)};
+        impl->entries[std::size_t(fill[std::size_t(j)]++)] = {i, float(d)};
+      });
+    for (int i = 0; i < n; ++i)
+      std::sort(impl->entries.begin() + impl->rowStart[std::size_t(i)],
+                impl->entries.begin() + impl->rowStart[std::size_t(i) + 1],
+                [](const Entry& x, const Entry& y) { return x.column < y.column; });
+  }
+  info.lookupBytes = static_cast<long long>(impl->entries.size() * sizeof(Entry) +
+                                            impl->rowStart.size() * sizeof(long long));
+  info.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  impl_ = std::move(impl);
+}
+
+GeodesicSurfaceDomain::~GeodesicSurfaceDomain() = default;
+
+int GeodesicSurfaceDomain::locateKey(const Point& x) const {
+  if (!x.allFinite()) return -1;
+  return impl_->tree.closest(x).primitive;
+}
+
+double GeodesicSurfaceDomain::distance(const Point& a, const Point& b) const {
+  return distanceOffset(a, b).norm();
+}
+
+GeodesicSurfaceDomain::Point GeodesicSurfaceDomain::distanceOffset(const Point& a, const Point& b) const {
+  const int ka = locateKey(a), kb = locateKey(b);
+  if (ka < 0 || kb < 0) return a - b;
+  return impl_->offset(a, ka, b, kb);
+}
+
+GeodesicSurfaceDomain::Point GeodesicSurfaceDomain::distanceOffset(const Point& a, int keyA, const Point& b, int keyB) const {
+  if (keyA < 0 || keyB < 0 || keyA >= impl_->info.faces || keyB >= impl_->info.faces) return a - b;
+  return impl_->offset(a, keyA, b, keyB);
+}
+
+void GeodesicSurfaceDomain::refineNeighbors(const Point& x, double radius, const PositionsD<3>& positions,
+                                            std::vector<Neighbor>& found) const {
+  const int kx = locateKey(x);
+  std::size_t kept = 0;
+  for (const Neighbor& nb : found) {
+    const Point y = positions.row(nb.index).transpose();
+    const int ky = locateKey(y);
+    const double d = (kx < 0 || ky < 0) ? (x - y).norm() : impl_->offset(x, kx, y, ky).norm();
+    if (d < radius) found[kept++] = {nb.index, d};
+  }
+  found.resize(kept);
+}
+
+double GeodesicSurfaceDomain::intrinsicRange() const { return impl_->info.range; }
+const TriangleMesh& GeodesicSurfaceDomain::surface() const { return impl_->mesh; }
+const GeodesicDomainInfo& GeodesicSurfaceDomain::info() const { return impl_->info; }
+const GeodesicDomainOptions& GeodesicSurfaceDomain::options() const { return impl_->options; }
+
+GeodesicSurfaceDomain::GapCount GeodesicSurfaceDomain::gapInteractions(const PositionsD<3>& positions,
+                                                                        const std::vector<double>& radii,
+                                                                        bool geodesicRun) const {
+  const int n = int(positions.rows());
+  if (radii.size() != std::size_t(n))
+    throw InvalidArgument("gap interactions: " + std::to_string(radii.size()) + " radii for " + std::to_string(n) +
+                          " particles");
+  std::vector<int> keys(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) keys[std::size_t(i)] = locateKey(positions.row(i).transpose());
+  GapCount c;
+  for (int i = 0; i < n; ++i) {
+    const double r = radii[std::size_t(i)], range = impl_->info.range;
+    const Point a = positions.row(i).transpose();
+    bool usesGap = !geodesicRun;
+    if (geodesicRun && !(r <= range)) {  // cut at the range unless nobody is within it
+      usesGap = true;
+      for (int j = 0; j < n && usesGap; ++j) {
+        const Point b = positions.row(j).transpose();
+        if (j == i || !((a - b).norm() < range) || keys[std::size_t(i)] < 0 || keys[std::size_t(j)] < 0) continue;
+        if (impl_->offset(a, keys[std::size_t(i)], b, keys[std::size_t(j)]).norm() < range) usesGap = false;
+      }
+    }
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const Point b = positions.row(j).transpose();
+      const double e = (a - b).norm();
+      if (!(e < r) || !(e > 0)) continue;
+      ++c.interactions;
+      const int ki = keys[std::size_t(i)], kj = keys[std::size_t(j)];
+      const double d = ki < 0 || kj < 0 ? e : impl_->offset(a, ki, b, kj).norm();
+      if (d > r && d > 1.5 * e) {
+        ++c.acrossGap;
+        if (usesGap) ++c.acrossGapUsed;
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace pssm

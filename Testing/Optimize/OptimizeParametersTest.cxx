@@ -314,6 +314,16 @@ TEST(OptimizeParameters, AttributeTagsAreReadAndTheirCountsChecked) {
   EXPECT_EQ(s.attributeScales, (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(s.schedule.normalEntropy, 0.0);  // off by default
   EXPECT_EQ(s.schedule.normalEntropyScale, 10.0);
+  // no positions in the correspondence: an unset split_placement is the consensus split (0)
+  EXPECT_EQ(s.schedule.splitPlacement, 0);
+  const std::string normalsOnly = kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n<use_xyz>0</use_xyz>\n"
+                                         "<use_normals>1</use_normals>\n<attribute_scales>1 1 1</attribute_scales>\n";
+  EXPECT_EQ(optimizeSettingsFrom(parse(normalsOnly + "<split_placement>1</split_placement>\n")).schedule.splitPlacement, 1);
+  EXPECT_EQ(optimizeSettingsFrom(parse(kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n<use_xyz>1</use_xyz>\n"
+                                              "<attribute_scales>1 1 1</attribute_scales>\n"))
+                .schedule.splitPlacement,
+            1);
+  EXPECT_EQ(optimizeSettingsFrom(parse(kMin)).schedule.splitPlacement, 1);
   const std::string few = errorOf(kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n<use_normals>1</use_normals>\n"
                                          "\n<attribute_scales>1 1 1 1</attribute_scales>\n");
   EXPECT_NE(few.find("p.xml:7"), std::string::npos) << few;

@@ -93,26 +93,27 @@ TEST(ReferenceCases, SphereConstraintXmlZeroParticlesOnTheWrongSide) {
 // The reference's use_normals case (notes §6.1): mesh_based_attributes 1, use_xyz 0, use_normals 1,
 // attribute scales 1: the correspondence term sees only the world unit normals. Its bar:
 // lambda_1 > 2500 (the spheres' sizes 10..40, Procrustes scaling off) and lambda_2 < 300 (the
-// particles agree in direction across the spheres). The bar holds with the reference's own split
-// (consensus, split_placement 0, added to the file); with ParticleSSM's default coverage split the
-// file unchanged gives lambda_1 2885 but lambda_2 333: each sphere's 16 particles settle into their
-// own sampling minimum during the splits and the weak normal term (scale 1, alpha 10 -> 1) does not
-// pull them together (docs/algorithms/normal-entropy.md). Both runs are measured.
+// particles agree in direction across the spheres). With no positions in the correspondence an
+// unset split_placement is the consensus split (the coverage split maps particles between shapes by
+// position), so the file runs unchanged and the bar holds; forcing the coverage split
+// (split_placement 1) gave lambda_2 333: each sphere's 16 particles settle into their own sampling
+// minimum and the weak normal term (scale 1, alpha 10 -> 1) does not pull them together
+// (docs/algorithms/normal-entropy.md). Both runs are measured.
 TEST(ReferenceCases, UseNormalsXmlEigenvaluesAboveAndBelowTheReferenceBar) {
   const std::string xml = prepare("ref-use-normals", kData + "/xml/use_normals/use_normals.xml");
   const RunSummary unchanged = run(xml);
   ASSERT_EQ(unchanged.worldFiles.size(), 4u);
-  const Vector ev0 = pcaEigenvalues(unchanged.worldFiles);
-  std::cout << "[measure] use_normals.xml unchanged (coverage split): lambda_1 " << ev0[0] << ", lambda_2 " << ev0[1]
-            << "\n";
-  EXPECT_GT(ev0[0], 2500.0);
-  {
-    std::ofstream(xml, std::ios::app) << "\n<split_placement>0</split_placement>\n";
-  }
-  const RunSummary s = run(xml);
-  const Vector ev = pcaEigenvalues(s.worldFiles);
-  std::cout << "[measure] use_normals.xml with the reference's consensus split: lambda_1 " << ev[0]
-            << " (bar > 2500), lambda_2 " << ev[1] << " (bar < 300)\n";
+  const Vector ev = pcaEigenvalues(unchanged.worldFiles);
+  std::cout << "[measure] use_normals.xml unchanged: lambda_1 " << ev[0] << " (bar > 2500), lambda_2 " << ev[1]
+            << " (bar < 300)\n";
   EXPECT_GT(ev[0], 2500.0);
   EXPECT_LT(ev[1], 300.0);
+  {
+    std::ofstream(xml, std::ios::app) << "\n<split_placement>1</split_placement>\n";
+  }
+  const RunSummary coverage = run(xml);
+  const Vector ev1 = pcaEigenvalues(coverage.worldFiles);
+  std::cout << "[measure] use_normals.xml with split_placement 1 (coverage split): lambda_1 " << ev1[0]
+            << ", lambda_2 " << ev1[1] << "\n";
+  EXPECT_GT(ev1[0], 2500.0);
 }

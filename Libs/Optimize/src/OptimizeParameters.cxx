@@ -6,6 +6,7 @@
 #include "pssm/Optimize/TimeShapeModels.h"
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <filesystem>
 #include <numeric>
 #include <type_traits>
@@ -109,7 +110,8 @@ void addScheduleTags(ParameterTable& t) {
   t.add("split_placement", T::Int, "1",
         "Where a split round puts its new particles. 0: next to its parent, in a direction shared by all shapes "
         "(consensus split). 1: coverage split: each at the surface point of the first shape farthest from every "
-        "particle so far, and on the other shapes at the surface point nearest to its aligned image.")
+        "particle so far, and on the other shapes at the surface point nearest to its aligned image. Not given, "
+        "with mesh_based_attributes and use_xyz off for every domain type (no positions in the correspondence): 0.")
       .range(0, 1);
   t.add("initial_alignment", T::Bool, "0",
         "Before the first particle: align every shape's surface to the first shape's (ICP from the centroids and "
@@ -660,6 +662,12 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   if (p.has("use_normals")) s.useNormals = p.getBoolList("use_normals");
   if (p.has("attributes_per_domain")) s.attributesPerDomain = p.getIntList("attributes_per_domain");
   if (p.has("attribute_scales")) s.attributeScales = p.getDoubleList("attribute_scales");
+  // The coverage split maps a new particle between shapes by position (the world image's nearest
+  // surface point); when the correspondence term measures no positions (mesh_based_attributes
+  // with use_xyz off for every domain type) that mapping is not what correspondence means, so an
+  // unset split_placement is the consensus split there (the reference's use_normals case).
+  const bool anyXyz = std::find(s.useXyz.begin(), s.useXyz.end(), true) != s.useXyz.end();
+  if (s.meshBasedAttributes && !anyXyz && !p.given("split_placement")) o.splitPlacement = 0;
   return s;
 }
 

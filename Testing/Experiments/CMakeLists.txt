@@ -6,3 +6,12 @@ if(TARGET pssm-permute AND TARGET pssm-analyze AND TARGET pssm-generate AND TARG
                    ${CMAKE_CURRENT_BINARY_DIR}/time-models)
   set_tests_properties(Experiments.TimeModelsReachTheDissertationsConclusions PROPERTIES LABELS slow TIMEOUT 7200)
 endif()
+
+# The coffee-bean experiment (issue 12, docs/experiments/nonregular.md) at a reduced size: less
+# variance outside the two dominant modes with normals + geodesic interactions, none across the slot.
+if(TARGET pssm-optimize AND TARGET pssm-analyze AND TARGET pssm-generate AND TARGET pssm-groom)
+  add_test(NAME Experiments.CoffeeBeansLeakLessWithNormalsAndGeodesics
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonregular-check.sh ${PROJECT_BINARY_DIR}/bin
+                   ${CMAKE_CURRENT_BINARY_DIR}/coffee-beans)
+  set_tests_properties(Experiments.CoffeeBeansLeakLessWithNormalsAndGeodesics PROPERTIES LABELS slow TIMEOUT 7200)
+endif()

@@ -45,7 +45,8 @@ def row(out, name):
 
 
 def main():
-    out, runs = sys.argv[1], sys.argv[2:]
+    check = "--check" in sys.argv
+    out, runs = sys.argv[1], [a for a in sys.argv[2:] if a != "--check"]
     rows = [row(out, r) for r in runs]
     print("| run | outside modes 1–2 | mode 1 | mode 2 | interactions across the slot (of all) | "
           "pairs across | geodesic updates | table set-up (all shapes) | table MiB/shape | wall s | CPU s | max RSS MiB |")
@@ -54,6 +55,25 @@ def main():
         print(f"| {r['run']} | {r['outside']:.2f}% | {r['mode1']:.1f}% | {r['mode2']:.1f}% | "
               f"{r['across']} of {r['inter']} | {r['pairs']} | {100 * r['fraction']:.1f}% | {r['build']:.1f} s "
               f"({r['verts']} vertices) | {r['mib']:.1f} | {r['wall']:.0f} | {r['user']:.0f} | {r['rss']:.0f} |")
+    if check:
+        # the experiment's conclusions, for the slow test: less leakage with normals + geodesics, no
+        # interaction across the slot with geodesics, some without
+        by = {r["run"]: r for r in rows}
+        failures = []
+        for kind in ("image", "mesh"):
+            p, g = by.get(kind + "_positions"), by.get(kind + "_geodesic_normals")
+            if not p or not g:
+                continue
+            if not g["outside"] < p["outside"]:
+                failures.append(f"{kind}: outside modes 1-2 {g['outside']:.2f}% (normals + geodesics) is not below "
+                                f"{p['outside']:.2f}% (positions)")
+            if g["across"] != 0:
+                failures.append(f"{kind}: {g['across']} interactions across the slot with geodesics")
+            if p["across"] == 0:
+                failures.append(f"{kind}: no interaction across the slot without geodesics (the check is void)")
+        for f in failures:
+            print("FAILED: " + f)
+        sys.exit(1 if failures else 0)
 
 
 if __name__ == "__main__":

@@ -237,7 +237,9 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
           nb.position = system_.localPosition(dom, f.index);
           if (xKey >= 0) {  // refine the Euclidean candidates by the intrinsic distance
             nb.key = keys[std::size_t(f.index)];
-            if (!(entropy.offset(x, xKey, nb).squaredNorm() < radius * radius)) continue;
+            nb.offset = entropy.offset(x, xKey, nb);
+            nb.hasOffset = true;
+            if (!(nb.offset.squaredNorm() < radius * radius)) continue;
           }
           nb.weight = angularWeight<D>(ni, normals[std::size_t(f.index)], options_.flatCutoff);
           nb.kappa = curv ? curvatureScale(0.5 * (mc[std::size_t(i)] + mc[std::size_t(f.index)]),

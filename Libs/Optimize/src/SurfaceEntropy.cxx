@@ -19,7 +19,7 @@ double SurfaceEntropy<D>::estimateSigma(const Point& x, const Neighbors& neighbo
   bool any = false;
   for (size_t j = 0; j < neighbors.size(); ++j) {
     const auto& nb = neighbors[j];
-    const double d = nb.kappa * offset(x, xKey, nb).norm();
+    const double d = nb.kappa * currentOffset(x, xKey, nb).norm();
     d2[j] = d * d;  // +infinity beyond the intrinsic range: exp(-inf) = 0, and skipped below
     any = any || (nb.weight > 0 && d > 0 && std::isfinite(d));
   }
@@ -74,7 +74,7 @@ typename SurfaceEntropy<D>::Evaluation SurfaceEntropy<D>::evaluate(const Point& 
     kappaSum += nb.kappa;
     ++count;
     if (nb.weight <= 0) continue;
-    const Point o = offset(x, xKey, nb);
+    const Point o = currentOffset(x, xKey, nb);
     if (!std::isfinite(o[0])) continue;  // beyond the intrinsic range: no interaction
     const double k = nb.kappa;
     const double e = nb.weight * k * std::exp(-k * k * o.squaredNorm() * inv);

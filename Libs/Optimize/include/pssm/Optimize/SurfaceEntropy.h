@@ -28,6 +28,11 @@ struct SamplingNeighbor {
   int index = -1;       ///< particle index in its domain; -1 for a virtual particle
   /// SurfaceDomain::locateKey of `position` (-1: Euclidean offset for this pair).
   int key = -1;
+  /// The pair offset at the particle's current position, when the caller already computed it
+  /// (the keyed refinement does); estimateSigma and evaluate use it, energy (trial positions)
+  /// never does.
+  bool hasOffset = false;
+  PointD<D> offset = PointD<D>::Zero();
 };
 
 struct SurfaceEntropyOptions {
@@ -66,6 +71,10 @@ public:
     return xKey >= 0 && nb.key >= 0 ? distance_->distanceOffset(xi, xKey, nb.position, nb.key) : Point(xi - nb.position);
   }
   Point offset(const Point& xi, const SamplingNeighbor<D>& nb) const { return offset(xi, -1, nb); }
+  /// The offset at the particle's current position: the cached one when present.
+  Point currentOffset(const Point& xi, int xKey, const SamplingNeighbor<D>& nb) const {
+    return nb.hasOffset ? nb.offset : offset(xi, xKey, nb);
+  }
 
   /// Kernel width maximising the local Parzen likelihood
   ///   L(s) = log(sum_j w_j exp(-k_j^2 d_j^2 / (2 s^2))) - M log s

@@ -5,7 +5,7 @@
 # 4096 particles. Prints, per run: wall and CPU seconds of the whole run (geodesic table set-up
 # included), the optimization phase's CPU µs per shape·particle·iteration, the table's set-up
 # time, vertices and memory per shape, and the peak RSS; then the geodesic/Euclidean ratios.
-# Usage: Examples/benchmarks/geodesics.sh [OUT] [PARTICLE COUNTS]   (default: out-bench-geodesics "1024 4096")
+# Usage: Examples/benchmarks/geodesic-interactions.sh [OUT] [PARTICLE COUNTS]   (default: out-bench-geodesics "1024 4096")
 # Environment: PSSM_BIN, PSSM_THREADS (default 1: CPU time = work), PSSM_SPLIT_ITERATIONS (20),
 # PSSM_OPT_ITERATIONS (100).
 set -euo pipefail

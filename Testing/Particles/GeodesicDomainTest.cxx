@@ -199,7 +199,9 @@ TEST(GeodesicDomain, PairsBeyondTheTableAreFarAndTheRangeIsComplete) {
   EXPECT_EQ(info.vertices, m.numVertices());
   EXPECT_GT(info.storedPairs, 0);
   EXPECT_EQ(info.unconvergedRows, 0);
-  EXPECT_NEAR(info.range, 0.9 * 0.5 - 2 * info.maxEdge, 1e-12);
+  EXPECT_NEAR(info.range, 0.9 * 0.5 - 2 * info.edge95, 1e-12);
+  EXPECT_LE(info.edge95, info.maxEdge);
+  EXPECT_GE(info.edge95, info.meanEdge);
   uint64_t s = 5;
   int far = 0, near = 0;
   for (int k = 0; k < 3000; ++k) {
@@ -252,4 +254,13 @@ TEST(GeodesicDomain, ForwardsGeometryAndRefusesBadInput) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("sphere.ply: geodesic distances need a surface mesh"), std::string::npos);
   }
+}
+
+TEST(GeodesicDomain, EdgeQuantileOfAGrid) {
+  // every cell: two unit edges and a diagonal per triangle -> 2/3 of the edges are 1, 1/3 are sqrt(2)
+  const TriangleMesh m = pssm::testing::planeGrid(4, 4.0, 0.0, 1);
+  EXPECT_DOUBLE_EQ(GeodesicSurfaceDomain::edgeQuantile(m, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(GeodesicSurfaceDomain::edgeQuantile(m, 0.95), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(GeodesicSurfaceDomain::edgeQuantile(m, 0.0), 1.0);
+  EXPECT_EQ(GeodesicSurfaceDomain::edgeQuantile(TriangleMesh{}, 0.95), 0.0);
 }

@@ -11,6 +11,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkDecimatePro.h>
 #include <vtkQuadricDecimation.h>
 #include <vtkStaticPointLocator.h>
 #include <vtkTriangleFilter.h>
@@ -95,6 +96,20 @@ TriangleMesh decimateSurface(const TriangleMesh& mesh, int targetVertices) {
   f->SetInputData(toVtkPolyData(mesh));
   f->SetTargetReduction(1.0 - double(targetVertices) / double(mesh.numVertices()));
   f->VolumePreservationOn();
+  f->Update();
+  TriangleMesh out = fromVtkPolyData(f->GetOutput(), /*withPointData=*/false);
+  if (enclosedVolume(out) < 0) out.F.col(1).swap(out.F.col(2));
+  return out;
+}
+
+TriangleMesh decimateSurfaceKeepingTopology(const TriangleMesh& mesh, int targetVertices) {
+  if (targetVertices <= 0 || mesh.numVertices() <= targetVertices) return mesh;
+  vtkNew<vtkDecimatePro> f;
+  f->SetInputData(toVtkPolyData(mesh));
+  f->SetTargetReduction(1.0 - double(targetVertices) / double(mesh.numVertices()));
+  f->PreserveTopologyOn();
+  f->SplittingOff();
+  f->BoundaryVertexDeletionOff();
   f->Update();
   TriangleMesh out = fromVtkPolyData(f->GetOutput(), /*withPointData=*/false);
   if (enclosedVolume(out) < 0) out.F.col(1).swap(out.F.col(2));

@@ -44,7 +44,7 @@ TriangleMesh geodesicSurface(const SurfaceDomain<3>& domain, const std::string& 
   else if (g.verticesPerParticle > 0)
     target = std::max(2000, g.verticesPerParticle * std::max(1, particles));
   if (target < mesh.numVertices()) {
-    mesh = groom::decimateSurface(mesh, target);
+    mesh = groom::decimateSurfaceKeepingTopology(mesh, target);
     MeshRepairOptions ro;
     ro.removeUnreferencedVertices = true;
     mesh = repairMesh(mesh, ro);
@@ -53,13 +53,9 @@ TriangleMesh geodesicSurface(const SurfaceDomain<3>& domain, const std::string& 
 }
 
 double geodesicTableRadius(const TriangleMesh& surface, const OptimizeSettings& s, int particles) {
-  double maxEdge = 0;
-  for (int f = 0; f < surface.numFaces(); ++f)
-    for (int k = 0; k < 3; ++k)
-      maxEdge = std::max(maxEdge, (surface.V.row(surface.F(f, k)) - surface.V.row(surface.F(f, (k + 1) % 3))).norm());
   const double spacing = std::sqrt(2.0 * surfaceArea(surface) / (std::sqrt(3.0) * std::max(1, particles)));
   const double support = s.schedule.optimizer.neighborhoodToSigma * 0.6 * spacing;
-  return (s.geodesics.radiusFactor * support + 2 * maxEdge) / 0.9;
+  return (s.geodesics.radiusFactor * support + 2 * GeodesicSurfaceDomain::edgeQuantile(surface, 0.95)) / 0.9;
 }
 
 std::shared_ptr<GeodesicSurfaceDomain> withGeodesics(std::shared_ptr<const SurfaceDomain<3>> domain,

@@ -207,9 +207,11 @@ void addInternalTags(ParameterTable& t) {
         "sqrt(2 area / (sqrt(3) particles))), plus two longest edges; a particle whose neighbourhood is wider "
         "(early split rounds) uses Euclidean distances for that update.")
       .range(0.25, 100);
-  t.add("geodesic_vertices_per_particle", T::Int, "8",
+  t.add("geodesic_vertices_per_particle", T::Int, "16",
         "With geodesics_enabled: a geodesic surface mesh with more than this many vertices per final particle is "
-        "decimated to about that many (quadric decimation; at least 2000 vertices); 0: never decimate.")
+        "decimated to about that many (topology-preserving decimation, vtkDecimatePro; at least 2000 vertices); 0: never "
+        "decimate. Fewer vertices per particle make the table smaller but move thin features: on a slot as wide as "
+        "the particle spacing, 8 let interactions across it back in (docs/algorithms/geodesic-interactions.md).")
       .atLeast(0);
   t.add("geodesic_interpolation", T::String, "trilateration",
         "With geodesics_enabled: the distance between two surface points from the table's vertex pairs: "

@@ -170,7 +170,8 @@ GeodesicSurfaceDomain::GeodesicSurfaceDomain(std::shared_ptr<const SurfaceDomain
     }
   }
   info.meanEdge = edgeSum / (3.0 * m.numFaces());
-  info.range = std::max(0.0, 0.9 * options.maxDistance - 2 * info.maxEdge);
+  info.edge95 = edgeQuantile(m, 0.95);
+  info.range = std::max(0.0, 0.9 * options.maxDistance - 2 * info.edge95);
   std::unique_ptr<MeshFIM> fim;
   try {
     fim = std::make_unique<MeshFIM>(m);
@@ -210,6 +211,17 @@ GeodesicSurfaceDomain::GeodesicSurfaceDomain(std::shared_ptr<const SurfaceDomain
 }
 
 GeodesicSurfaceDomain::~GeodesicSurfaceDomain() = default;
+
+double GeodesicSurfaceDomain::edgeQuantile(const TriangleMesh& m, double q) {
+  std::vector<double> e;
+  e.reserve(std::size_t(3 * m.numFaces()));
+  for (int f = 0; f < m.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) e.push_back((m.V.row(m.F(f, k)) - m.V.row(m.F(f, (k + 1) % 3))).norm());
+  if (e.empty()) return 0.0;
+  const std::size_t at = std::min(e.size() - 1, std::size_t(std::max(0.0, q) * double(e.size() - 1) + 0.5));
+  std::nth_element(e.begin(), e.begin() + std::ptrdiff_t(at), e.end());
+  return e[at];
+}
 
 int GeodesicSurfaceDomain::locateKey(const Point& x) const {
   if (!x.allFinite()) return -1;

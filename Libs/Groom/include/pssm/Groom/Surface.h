@@ -14,6 +14,9 @@ TriangleMesh extractSurface(const FloatImage3* image, double isovalue);
 TriangleMesh smoothSurface(const TriangleMesh& mesh, int iterations, double passband);
 /// Quadric decimation to about `targetVertices` vertices (no-op if the mesh is already smaller).
 TriangleMesh decimateSurface(const TriangleMesh& mesh, int targetVertices);
+/// Decimation that never changes the topology (vtkDecimatePro with PreserveTopology, no
+/// splitting): it may stop above the target where a collapse would weld or tear the surface.
+TriangleMesh decimateSurfaceKeepingTopology(const TriangleMesh& mesh, int targetVertices);
 /// Signed volume enclosed by a closed mesh (positive when faces point outward).
 double enclosedVolume(const TriangleMesh& mesh);
 

@@ -34,7 +34,7 @@ struct GeodesicSettings {
   bool enabled = false;
   double remeshPercent = 100;       ///< decimate the geodesic mesh to this percentage (< 100)
   double radiusFactor = 2.0;        ///< table radius in predicted final kernel supports
-  int verticesPerParticle = 8;      ///< decimation target per final particle (0: never)
+  int verticesPerParticle = 16;     ///< decimation target per final particle (0: never)
   std::string interpolation = "trilateration";  ///< or "two_layer"
   bool shortcutReport = false;      ///< count pairs across gaps at the end, also without geodesics
 };

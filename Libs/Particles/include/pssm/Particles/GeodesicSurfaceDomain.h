@@ -17,9 +17,11 @@
 //    along the chord: o = x - S for trilateration (exactly grad(d^2/2) of the interpolated d), and
 //    for the two-layer scheme d times the unit direction of its interpolant's gradient (that
 //    gradient is not a unit vector; the offset's length must be the distance).
-//  - Range: all 9 vertex pairs of two points within intrinsicRange() = 0.9 d_max - 2 e_max of
-//    each other (e_max the longest edge) are in the table; a pair beyond the table is "far"
-//    (infinite offset: no interaction). The optimizer cuts a particle's geodesic neighbourhood
+//  - Range: all 9 vertex pairs of two points within intrinsicRange() = 0.9 d_max - 2 e_95 of
+//    each other are in the table when both faces' edges are at most e_95, the 95th percentile of
+//    the edge lengths (a decimated mesh has a few long edges on flat parts; the maximum would
+//    inflate the table several times); a pair beyond the table is "far" (infinite offset: no
+//    interaction). The optimizer cuts a particle's geodesic neighbourhood
 //    at that range; a particle with no neighbour within it (early split rounds, few particles)
 //    uses Euclidean distances for that update (see SurfaceDomain).
 // No Mesh or VTK type in this header.
@@ -47,6 +49,7 @@ struct GeodesicDomainInfo {
   double maxDistance = 0;       ///< d_max
   double range = 0;             ///< intrinsicRange()
   double meanEdge = 0, maxEdge = 0;
+  double edge95 = 0;            ///< 95th percentile of the edge lengths (edgeQuantile)
   long long storedPairs = 0;    ///< vertex pairs within d_max
   long long tableBytes = 0;     ///< the packed GeodesicTable (freed after expansion)
   long long lookupBytes = 0;    ///< the expanded rows kept for the run
@@ -94,6 +97,9 @@ public:
   void refineNeighbors(const Point& x, double radius, const PositionsD<3>& positions,
                        std::vector<Neighbor>& found) const override;
   double intrinsicRange() const override;
+
+  /// The q-quantile (0..1) of the edge lengths of `mesh` (each face's three edges; 0 when empty).
+  static double edgeQuantile(const TriangleMesh& mesh, double q);
 
   const SurfaceDomain<3>& inner() const { return *inner_; }
   const TriangleMesh& surface() const;

@@ -1,6 +1,9 @@
 #include "ToolMain.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "pssm/Common/AtomicFile.h"
@@ -11,6 +14,14 @@
 #include "pssm/Common/Version.h"
 
 namespace pssm::tool {
+
+void defaultPassiveWaitPolicy(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr) return;
+  if (argv == nullptr || ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0) return;
+  std::fflush(nullptr);
+  ::execv("/proc/self/exe", argv);
+  // exec failed (no /proc): keep going with the runtime's default policy; children inherit PASSIVE
+}
 
 Tool::Tool(std::string name, std::string summary) : name_(std::move(name)), app_(std::move(summary), name_) {
   app_.set_version_flag("--version", std::string(name_) + " (ParticleSSM) " + PSSM_VERSION_STRING);
@@ -31,6 +42,7 @@ void Tool::addParameterFile(bool required) {
 }
 
 int Tool::main(int argc, char** argv, const std::function<int()>& body) {
+  defaultPassiveWaitPolicy(argv);
   try {
     app_.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,6 +13,15 @@
 
 namespace pssm::tool {
 
+/// A passive OpenMP wait policy unless the user chose one: when neither OMP_WAIT_POLICY nor
+/// GOMP_SPINCOUNT is set, set OMP_WAIT_POLICY=PASSIVE and re-execute the program
+/// (/proc/self/exe, the same argv) so that the OpenMP runtime, which reads its environment once
+/// when it is loaded (before main), sleeps between parallel regions instead of spinning (libgomp's
+/// default spins ~300000 rounds, which burns shared cores). Returns only when nothing had to be
+/// done or the re-execution failed (the run then goes on with the runtime's default). Call it first
+/// in main, before any parallel region and before any output. Tool::main calls it.
+void defaultPassiveWaitPolicy(char** argv);
+
 class Tool {
 public:
   Tool(std::string name, std::string summary);

@@ -1,7 +1,10 @@
 #include "pssm/Optimize/Optimizer.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Particles/Neighborhood.h"
@@ -25,6 +28,7 @@ void Optimizer<D>::ensureStateSizes() {
   state_.minTime.resize(nd, 1.0);
   state_.curvatureLow.resize(nd, 0.0);
   state_.curvatureHigh.resize(nd, 0.0);
+  cache_.resize(nd);
   for (std::size_t dom = 0; dom < nd; ++dom) {
     const std::size_t n = std::size_t(system_.numParticles(system_.typeOf(int(dom))));
     state_.sigma[dom].resize(n, 0.0);
@@ -181,6 +185,129 @@ void Optimizer<D>::removeCollectiveDrift(int rowsPer) {
 }
 
 template <unsigned D>
+void Optimizer<D>::refreshGeometry(int dom, bool curv, DomainCache& c) const {
+  const auto& domain = system_.domain(dom);
+  const std::size_t n = std::size_t(system_.numParticles(system_.typeOf(dom)));
+  const auto ptr = system_.domainPointer(dom);
+  if (c.domain != ptr || c.at.size() != n) {
+    c = DomainCache{};
+    c.domain = ptr;
+    c.at.assign(n, PointD<D>::Constant(std::numeric_limits<double>::quiet_NaN()));
+    c.normal.assign(n, PointD<D>::Zero());
+    c.mc.assign(n, 0.0);
+    c.haveMc.assign(n, 0);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const PointD<D> x = system_.localPosition(dom, int(i));
+    if (!(x == c.at[i])) {
+      c.at[i] = x;
+      c.normal[i] = domain.normal(x);
+      c.haveMc[i] = 0;
+    }
+    if (curv && !c.haveMc[i]) {
+      c.mc[i] = domain.curvatureMagnitude(x);
+      c.haveMc[i] = 1;
+    }
+  }
+}
+
+template <unsigned D>
+void Optimizer<D>::prepareNeighborLists(int dom, const std::vector<double>& expected, DomainCache& c) {
+  const int n = int(expected.size());
+  const double skin = options_.neighborListSkin;
+  if (!(skin > 0) || !system_.domain(dom).euclidean() || n < 2) {
+    c.lists = false;
+    return;
+  }
+  bool rebuild = !c.lists || int(c.base.size()) != n;
+  if (!rebuild) {
+    // positions may have been set between runs: displacements from the positions themselves
+    for (int i = 0; i < n; ++i) movedTo(i, system_.localPosition(dom, i), c);
+    // Keep the lists while few particles are movers or would have to ask the grid.
+    int misses = int(c.movers.size());
+    for (int i = 0; i < n; ++i)
+      if (!c.isMover[std::size_t(i)] &&
+          !(expected[std::size_t(i)] + c.disp[std::size_t(i)] + c.moverLimit <= c.listRadius[std::size_t(i)]))
+        ++misses;
+    rebuild = misses > n / 16;
+  }
+  if (!rebuild) return;
+  c.lists = false;
+  c.base.resize(std::size_t(n));
+  c.listRadius.resize(std::size_t(n));
+  c.disp.assign(std::size_t(n), 0.0);
+  c.isMover.assign(std::size_t(n), 0);
+  c.movers.clear();
+  for (int i = 0; i < n; ++i) c.base[std::size_t(i)] = system_.localPosition(dom, i);
+  // The grid never reports a particle at the query's own position: two coincident particles
+  // would miss each other once they part, so such a domain keeps asking the grid.
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  auto less = [&](int a, int b) {
+    const auto &pa = c.base[std::size_t(a)], &pb = c.base[std::size_t(b)];
+    return std::lexicographical_compare(pa.data(), pa.data() + D, pb.data(), pb.data() + D);
+  };
+  std::sort(order.begin(), order.end(), less);
+  for (int k = 1; k < n; ++k)
+    if (c.base[std::size_t(order[std::size_t(k)])] == c.base[std::size_t(order[std::size_t(k - 1)])]) return;
+  // A particle farther than moverLimit from where the lists were built is a mover: every query
+  // tests the movers directly, so the others are within moverLimit of their base.
+  std::vector<double> sorted = expected;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  c.moverLimit = 0.5 * skin * sorted[std::size_t(n / 2)];
+  c.first.assign(1, 0);
+  c.candidates.clear();
+  std::vector<Neighbor> found;
+  for (int i = 0; i < n; ++i) {
+    const double R = (1 + skin) * expected[std::size_t(i)];
+    c.listRadius[std::size_t(i)] = R * (1 - 1e-9);  // margin for the rounding of the distances
+    system_.neighbors(dom, i, R, found);
+    for (const auto& f : found) c.candidates.push_back(f.index);
+    c.first.push_back(int(c.candidates.size()));
+  }
+  c.lists = true;
+}
+
+template <unsigned D>
+void Optimizer<D>::movedTo(int i, const PointD<D>& x, DomainCache& c) {
+  if (!c.lists) return;
+  const std::size_t k = std::size_t(i);
+  c.disp[k] = (x - c.base[k]).norm();
+  if (c.isMover[k] || c.disp[k] <= c.moverLimit) return;
+  c.isMover[k] = 1;
+  c.movers.insert(std::upper_bound(c.movers.begin(), c.movers.end(), i), i);
+}
+
+template <unsigned D>
+void Optimizer<D>::findNeighbors(int dom, int i, double radius, DomainCache& c, std::vector<Neighbor>& out) {
+  const std::size_t k = std::size_t(i);
+  // A non-mover j now within `radius` of x_i was within radius + disp_i + moverLimit of base_i.
+  if (!c.lists || c.isMover[k] || !(radius + c.disp[k] + c.moverLimit <= c.listRadius[k])) {
+    system_.neighbors(dom, i, radius, out);
+    return;
+  }
+  // HashGrid::query's answer: 0 < d2 < r^2, sorted by index (the lists and the movers are).
+  out.clear();
+  if (!(radius > 0)) return;
+  const double r2 = radius * radius;
+  const PointD<D> x = system_.localPosition(dom, i);
+  auto test = [&](int j) {
+    const double d2 = (system_.localPosition(dom, j) - x).squaredNorm();
+    if (d2 > 0 && d2 < r2) out.push_back({j, std::sqrt(d2)});
+  };
+  const int* cand = c.candidates.data() + c.first[k];
+  const int* end = c.candidates.data() + c.first[k + 1];
+  for (int m : c.movers) {  // merge the movers into the candidates, in index order
+    for (; cand != end && *cand < m; ++cand)
+      if (!c.isMover[std::size_t(*cand)]) test(*cand);
+    if (cand != end && *cand == m) ++cand;
+    if (m != i) test(m);
+  }
+  for (; cand != end; ++cand)
+    if (!c.isMover[std::size_t(*cand)]) test(*cand);
+}
+
+template <unsigned D>
 void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& slot) {
   using Point = PointD<D>;
   const double factor = options_.timeStepFactor;
@@ -199,27 +326,36 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
     const SurfaceEntropy<D> entropy(so, &domain);
     const bool curv = phase.curvatureStrength > 0;
     const double lo = state_.curvatureLow[std::size_t(dom)], hi = state_.curvatureHigh[std::size_t(dom)];
-    // per-particle caches for this sweep (updated when a particle moves)
-    std::vector<Point> normals(static_cast<std::size_t>(n));
-    std::vector<double> mc(std::size_t(n), 0.0);
-    for (int i = 0; i < n; ++i) {
-      const Point x = system_.localPosition(dom, i);
-      normals[std::size_t(i)] = domain.normal(x);
-      if (curv) mc[std::size_t(i)] = domain.curvatureMagnitude(x);
-    }
+    // per-particle normals and curvatures (kept across sweeps, updated when a particle moves)
+    DomainCache& cache = cache_[std::size_t(dom)];
+    refreshGeometry(dom, curv, cache);
+    std::vector<Point>& normals = cache.normal;
+    std::vector<double>& mc = cache.mc;
     auto& sig = state_.sigma[std::size_t(dom)];
     auto& ts = state_.timeStep[std::size_t(dom)];
     const double maxTime = state_.maxTime[std::size_t(dom)], minTime = state_.minTime[std::size_t(dom)];
     double timeSum = 0;
     int timeCount = 0;
+    // the first radius each particle will ask for (the loop below computes the same)
+    auto firstRadius = [&](int i, double& sigma0, double& kappaI) {
+      kappaI = curv ? curvatureScale(mc[std::size_t(i)], phase.curvatureStrength, lo, hi) : 1.0;
+      sigma0 = sig[std::size_t(i)] > 1e-6 ? sig[std::size_t(i)] : 5.0 * spacing / 3.0;
+      return std::min(rMax, options_.neighborhoodToSigma * sigma0 / (curv ? kappaI / 1.3 : 1.0));
+    };
+    cache.expected.resize(std::size_t(n));
+    for (int i = 0; i < n; ++i) {
+      double s0, k0;
+      cache.expected[std::size_t(i)] = firstRadius(i, s0, k0);
+    }
+    prepareNeighborLists(dom, cache.expected, cache);
     for (int i = 0; i < n; ++i) {
       if (system_.isParticleFixed(dom, i)) continue;
       const Point x = system_.localPosition(dom, i);
       const Point ni = normals[std::size_t(i)];
-      const double kappaI = curv ? curvatureScale(mc[std::size_t(i)], phase.curvatureStrength, lo, hi) : 1.0;
-      double sigma0 = sig[std::size_t(i)] > 1e-6 ? sig[std::size_t(i)] : 5.0 * spacing / 3.0;
+      double sigma0, kappaI;
+      double radius = firstRadius(i, sigma0, kappaI);
       auto gather = [&](double radius) {
-        system_.neighbors(dom, i, radius, found);
+        findNeighbors(dom, i, radius, cache, found);
         nbs.clear();
         for (const auto& f : found) {
           SamplingNeighbor<D> nb;
@@ -247,11 +383,29 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
           if (nb.weight > 0) return true;
         return false;
       };
-      double radius = std::min(rMax, options_.neighborhoodToSigma * sigma0 / (curv ? kappaI / 1.3 : 1.0));
       gather(radius);
       while (!hasWeight() && radius < rMax) {
         radius = std::min(rMax, 2 * radius);
         gather(radius);
+      }
+      if (options_.sigmaRestartNeighbors > 0 && int(nbs.size()) > options_.sigmaRestartNeighbors) {
+        // A kernel far wider than the spacing of its neighbourhood: the likelihood has a second,
+        // wide maximum, and Newton warm-started there stays there and widens every iteration
+        // (a runaway to a kernel over the whole shape, each update visiting every particle). Start
+        // this particle's estimate afresh from its nearest weighted neighbour's distance.
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const auto& nb : nbs)
+          if (nb.weight > 0) nearest = std::min(nearest, nb.kappa * entropy.offset(x, nb).norm());
+        const double restart = std::min(rMax, options_.neighborhoodToSigma * nearest / (curv ? kappaI / 1.3 : 1.0));
+        if (nearest > 0 && restart < radius) {
+          sigma0 = nearest;
+          radius = restart;
+          gather(radius);
+          while (!hasWeight() && radius < rMax) {
+            radius = std::min(rMax, 2 * radius);
+            gather(radius);
+          }
+        }
       }
       double sigma = hasWeight() ? entropy.estimateSigma(x, nbs, sigma0) : radius / options_.neighborhoodToSigma;
       if (hasWeight() && options_.neighborhoodToSigma * sigma > 1.05 * radius && radius < rMax) {
@@ -338,8 +492,11 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
         slot.stepSum += (accepted - x).norm();
         ++slot.moved;
         system_.setLocalPosition(dom, i, accepted);
+        cache.at[std::size_t(i)] = accepted;
         normals[std::size_t(i)] = domain.normal(accepted);
+        cache.haveMc[std::size_t(i)] = curv;
         if (curv) mc[std::size_t(i)] = domain.curvatureMagnitude(accepted);
+        movedTo(i, accepted, cache);
       }
     }
     const double meanTime = std::max(1.0, timeCount ? timeSum / timeCount : 1.0);

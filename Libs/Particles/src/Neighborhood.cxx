@@ -145,7 +145,10 @@ template <unsigned D>
 void HashGrid<D>::queryAdapting(const PointD<D>& x, double radius, int exclude,
                                 std::vector<Neighbor>& out) {
   if (radius > 0 && std::isfinite(radius)) {
-    meanRadius_ = meanRadius_ > 0 ? 0.9 * meanRadius_ + 0.1 * radius : radius;
+    // an outlier (a radius doubled to the whole domain) moves the mean by at most 0.4 cells: no
+    // rehash of every point for one query, and none back a few queries later
+    const double r = std::min(std::max(radius, 0.25 * cellSize_), 4 * cellSize_);
+    meanRadius_ = meanRadius_ > 0 ? 0.9 * meanRadius_ + 0.1 * r : radius;
     if (meanRadius_ > 2 * cellSize_ || meanRadius_ < 0.5 * cellSize_) setCellSize(meanRadius_);
   }
   query(x, radius, exclude, out);

@@ -79,7 +79,8 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 /// The split rounds before a timed phase: consensus split, `perSplit` iterations each, no early
-/// stop, no Procrustes.
+/// stop, no Procrustes (environment PSSM_BENCH_LIST_SKIN, PSSM_BENCH_SIGMA_RESTART: the
+/// OptimizerOptions of the same names).
 ScheduleOptions splitOptions(int particles, int perSplit) {
   ScheduleOptions so;
   so.numberOfParticles = {particles};
@@ -87,6 +88,10 @@ ScheduleOptions splitOptions(int particles, int perSplit) {
   so.initCriterion = 0;
   so.splitPlacement = 0;
   so.procrustesInterval = 0;
+  // the optimizer's internal speed options, for identity checks (e.g. 0 and 0: the grid on every
+  // query, no kernel-width restart)
+  if (const char* v = std::getenv("PSSM_BENCH_LIST_SKIN")) so.optimizer.neighborListSkin = std::atof(v);
+  if (const char* v = std::getenv("PSSM_BENCH_SIGMA_RESTART")) so.optimizer.sigmaRestartNeighbors = std::atoi(v);
   return so;
 }
 

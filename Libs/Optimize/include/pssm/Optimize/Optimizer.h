@@ -99,6 +99,16 @@ struct OptimizerOptions {
   double backtrackFactor = 0.5;       ///< t multiplier after a refused step
   double maxTimeStep = 10.0;          ///< ceiling of the dimensionless time step
   double minTimeStep = 1e-6;          ///< floor of the dimensionless time step
+  /// Neighbour lists kept across iterations (Euclidean domains): each particle's candidates are
+  /// the particles within (1 + skin) x its expected radius when the lists were built; a query is
+  /// answered from them while the radius plus the particle's and the largest displacement since
+  /// the build stays within that (exactly the grid's answer), else from the grid. 0: always the grid.
+  double neighborListSkin = 0.25;
+  /// A particle whose neighbourhood (3 sigma from its previous sigma) holds more than this many
+  /// particles restarts its sigma estimate from its nearest weighted neighbour's distance (the
+  /// kernel-width runaway, docs/algorithms/optimizer.md). 0: never. Never fires with fewer particles
+  /// per domain than this.
+  int sigmaRestartNeighbors = 128;
 };
 
 template <unsigned D>
@@ -133,6 +143,33 @@ private:
   void beforeIteration(const PhaseSettings& phase, int t, IterationRecord& rec);
   void removeCollectiveDrift(int rowsPer);
   void sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& slot);
+  /// Per-domain work saved between sweeps. Everything in it is recomputed from the positions
+  /// whenever they no longer match, so it never changes a result (only the time).
+  struct DomainCache {
+    std::shared_ptr<const SurfaceDomain<D>> domain;  // computed on this domain
+    std::vector<PointD<D>> at;                       // the position normal[i] (and mc[i]) belong to
+    std::vector<PointD<D>> normal;
+    std::vector<double> mc;
+    std::vector<unsigned char> haveMc;
+    // neighbour candidates (Verlet lists): the particles within listRadius[i] of base[i]; a
+    // particle that has moved more than moverLimit from its base is a mover (tested directly)
+    bool lists = false;
+    std::vector<PointD<D>> base;
+    std::vector<double> listRadius, disp;  // disp[i] = |x_i - base[i]|
+    std::vector<int> first, candidates;    // CSR: candidates of i in [first[i], first[i+1])
+    std::vector<unsigned char> isMover;
+    std::vector<int> movers;               // sorted
+    double moverLimit = 0;
+    std::vector<double> expected;          // each particle's first query radius in this sweep
+  };
+  /// Normals (and curvature magnitudes when `curv`) of domain dom's current positions.
+  void refreshGeometry(int dom, bool curv, DomainCache& cache) const;
+  /// Keep or rebuild the neighbour lists for a sweep whose particle i asks about `expected[i]`.
+  void prepareNeighborLists(int dom, const std::vector<double>& expected, DomainCache& cache);
+  /// The particles within `radius` of particle i (ParticleSystem::neighbors' answer, bit for bit).
+  void findNeighbors(int dom, int i, double radius, DomainCache& cache, std::vector<Neighbor>& out);
+  /// Particle i of the cached domain now sits at x (after its move).
+  void movedTo(int i, const PointD<D>& x, DomainCache& cache);
   double maxRadius(int dom) const;
 
   ParticleSystem<D>& system_;
@@ -143,6 +180,7 @@ private:
   std::vector<std::vector<PointD<D>>> corrGradient_;
   std::vector<std::vector<MatrixD<D>>> corrModel_;  // h * J^T J
   ShapeSpaceEvaluation eval_;
+  std::vector<DomainCache> cache_;  // per domain
 };
 
 extern template class Optimizer<2>;

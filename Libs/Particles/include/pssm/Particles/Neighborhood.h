@@ -40,7 +40,7 @@ public:
   /// coincident points are not neighbours). `out` is cleared first. exclude = -1: none.
   void query(const PointD<D>& x, double radius, int exclude, std::vector<Neighbor>& out) const;
   /// query() that also tunes the cell size to the radii asked for: it keeps a running mean of the
-  /// radii (weight 0.1 for the newest) and rehashes with cell size = that mean once it is more than
+  /// radii (weight 0.1 for the newest, each clamped to [1/4, 4] cells) and rehashes with cell size = that mean once it is more than
   /// a factor 2 away from the current cell size (cost per query is then about 3^D cells). The
   /// answer is identical to query(); only the speed differs. Not for concurrent use on one grid.
   void queryAdapting(const PointD<D>& x, double radius, int exclude, std::vector<Neighbor>& out);

@@ -19,7 +19,6 @@
 
 #include "OptimizeTestSupport.h"
 #include "pssm/IO/ParticleFile.h"
-#include "pssm/Statistics/PCA.h"
 
 using namespace pssm;
 using namespace pssm::test;
@@ -43,39 +42,6 @@ std::vector<std::string> dtFiles(const std::string& dir) {
   return out;
 }
 
-/// PCA of the shape matrix (3n x N, one column per world particle file).
-PcaResult pcaOf(const std::vector<std::string>& files) {
-  const std::vector<PointMatrix> shapes = readParticleSet(files, 3);
-  const Eigen::Index rows = shapes[0].size();
-  Matrix Y(rows, Eigen::Index(shapes.size()));
-  for (std::size_t s = 0; s < shapes.size(); ++s) Y.col(Eigen::Index(s)) = Eigen::Map<const Vector>(shapes[s].data(), rows);
-  return computePca(Y);
-}
-
-double fractionInTwoModes(const PcaResult& p) { return (p.eigenvalues[0] + p.eigenvalues[1]) / p.totalVariance; }
-
-/// Mean over shapes of std / mean of the particles' nearest-neighbour distances (population std).
-double spacingCV(const std::vector<std::string>& localFiles) {
-  double sum = 0;
-  for (const auto& f : localFiles) {
-    const std::vector<double> nn = nearestNeighbourDistances(readParticles(f));
-    double m = 0, m2 = 0;
-    for (double d : nn) m += d, m2 += d * d;
-    m /= double(nn.size());
-    sum += std::sqrt(std::max(0.0, m2 / double(nn.size()) - m * m)) / m;
-  }
-  return sum / double(localFiles.size());
-}
-
-/// Mean |DT| (trilinear) at the local particles, over every shape (the DTs have 1 mm voxels).
-double meanAbsDT(const std::vector<std::string>& localFiles, const std::vector<std::string>& dts) {
-  double sum = 0;
-  long count = 0;
-  for (std::size_t s = 0; s < localFiles.size(); ++s)
-    for (double v : sampleImageLinear(dts[s], readParticles(localFiles[s]))) sum += std::abs(v), ++count;
-  return sum / double(count);
-}
-
 /// A copy of the anchor folder's inputs (dt/, params.xml) in a fresh temp folder, with
 /// <relative_weighting> replaced when `weight` is given; returns the copied params.xml.
 std::string prepare(const std::string& name, const std::string& weight = "") {
@@ -96,11 +62,11 @@ std::string prepare(const std::string& name, const std::string& weight = "") {
 
 TEST(AnchorEllipsoids, MeasuresReproduceTheReferenceFigures) {
   // the reference's own output: proves the measures before they judge ParticleSSM
-  const PcaResult p = pcaOf(referenceFiles("world"));
-  const double outside = 1 - fractionInTwoModes(p);
+  Vector modes;
+  const double outside = varianceOutsideTwoModes(referenceFiles("world"), &modes);
   const double cv = spacingCV(referenceFiles("local"));
   const double dt = meanAbsDT(referenceFiles("local"), dtFiles(kData));
-  std::cout << "[measure] reference: modes " << (100 * p.eigenvalues.head(5) / p.totalVariance).transpose()
+  std::cout << "[measure] reference: modes " << modes.transpose()
             << " %; outside two modes " << 100 * outside << "%, spacing CV " << cv << ", mean |DT| " << dt << "\n";
   EXPECT_NEAR(100 * outside, 0.947, 0.01);
   EXPECT_NEAR(cv, 0.104, 0.001);
@@ -113,12 +79,12 @@ TEST(AnchorEllipsoids, ParamsXmlUnchangedAtLeastAsCompactAsTheReference) {
   ASSERT_EQ(readFileBytes(xml), readFileBytes(kData + "/params.xml"));
   const RunSummary s = runParameterFile(xml);
   ASSERT_EQ(s.worldFiles.size(), std::size_t(kShapes));
-  const PcaResult p = pcaOf(s.worldFiles);
-  const double outside = 1 - fractionInTwoModes(p);
+  Vector modes;
+  const double outside = varianceOutsideTwoModes(s.worldFiles, &modes);
   const double cv = spacingCV(s.localFiles);
   const double dt = meanAbsDT(s.localFiles, dtFiles(fs::path(xml).parent_path().string()));
   std::cout << "[measure] ParticleSSM on anchor params.xml: modes "
-            << (100 * p.eigenvalues.head(5) / p.totalVariance).transpose() << " %; outside two modes " << 100 * outside
+            << modes.transpose() << " %; outside two modes " << 100 * outside
             << "% (reference 0.947%), spacing CV " << cv << " (reference 0.104), mean |DT| " << dt
             << " voxel, final coverage " << s.finalCoverage << ", iterations " << s.totalIterations << "\n";
   for (const auto& ph : s.phases) std::cout << "[measure]   " << ph.name << ": coverage " << ph.coverage << "\n";
@@ -131,8 +97,7 @@ TEST(AnchorEllipsoids, CompactnessDoesNotFallAsRelativeWeightingRises) {
   std::vector<double> f2;
   for (const char* w : {"10", "30", "100"}) {
     const RunSummary s = runParameterFile(prepare(std::string("anchor-w") + w, w));
-    const PcaResult p = pcaOf(s.worldFiles);
-    f2.push_back(fractionInTwoModes(p));
+    f2.push_back(1 - varianceOutsideTwoModes(s.worldFiles));
     std::cout << "[measure] relative_weighting " << w << ": outside two modes " << 100 * (1 - f2.back()) << "%\n";
   }
   for (std::size_t k = 1; k < f2.size(); ++k)

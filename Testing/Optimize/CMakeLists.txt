@@ -18,7 +18,7 @@ pssm_add_gtest(NAME OptimizeTimeModelTests
   LABEL unit)
 
 add_library(pssmOptimizeTestSupport STATIC OptimizeTestSupport.cxx)
-target_link_libraries(pssmOptimizeTestSupport PUBLIC ParticleSSM::Optimize ParticleSSM::IO ParticleSSM::ImageIO)
+target_link_libraries(pssmOptimizeTestSupport PUBLIC ParticleSSM::Optimize ParticleSSM::IO ParticleSSM::ImageIO ParticleSSM::Statistics)
 pssm_link_itk(pssmOptimizeTestSupport)
 pssm_target_warnings(pssmOptimizeTestSupport)
 

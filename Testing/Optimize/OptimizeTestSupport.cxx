@@ -1,6 +1,8 @@
 #include "OptimizeTestSupport.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -14,6 +16,7 @@
 #include "pssm/IO/ImageIO.h"
 #include "pssm/IO/ParticleFile.h"
 #include "pssm/Optimize/OptimizeParameters.h"
+#include "pssm/Statistics/PCA.h"
 
 namespace fs = std::filesystem;
 
@@ -168,6 +171,36 @@ std::string freshDirectory(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
+}
+
+double varianceOutsideTwoModes(const std::vector<std::string>& worldFiles, Vector* modePercent) {
+  const std::vector<PointMatrix> shapes = readParticleSet(worldFiles, 3);
+  const Eigen::Index rows = shapes[0].size();
+  Matrix Y(rows, Eigen::Index(shapes.size()));
+  for (std::size_t s = 0; s < shapes.size(); ++s) Y.col(Eigen::Index(s)) = Eigen::Map<const Vector>(shapes[s].data(), rows);
+  const PcaResult p = computePca(Y);
+  if (modePercent) *modePercent = 100 * p.eigenvalues.head(std::min<Eigen::Index>(5, p.eigenvalues.size())) / p.totalVariance;
+  return 1 - (p.eigenvalues[0] + p.eigenvalues[1]) / p.totalVariance;
+}
+
+double spacingCV(const std::vector<std::string>& localFiles) {
+  double sum = 0;
+  for (const auto& f : localFiles) {
+    const std::vector<double> nn = nearestNeighbourDistances(readParticles(f));
+    double m = 0, m2 = 0;
+    for (double d : nn) m += d, m2 += d * d;
+    m /= double(nn.size());
+    sum += std::sqrt(std::max(0.0, m2 / double(nn.size()) - m * m)) / m;
+  }
+  return sum / double(localFiles.size());
+}
+
+double meanAbsDT(const std::vector<std::string>& localFiles, const std::vector<std::string>& dts) {
+  double sum = 0;
+  long count = 0;
+  for (std::size_t s = 0; s < localFiles.size(); ++s)
+    for (double v : sampleImageLinear(dts[s], readParticles(localFiles[s]))) sum += std::abs(v), ++count;
+  return sum / double(count);
 }
 
 }  // namespace pssm::test

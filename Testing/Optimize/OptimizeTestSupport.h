@@ -33,6 +33,16 @@ Vector pcaEigenvalues(const std::vector<std::string>& particleFiles, int dim = 3
 /// Each point's distance to its nearest other point (brute force; rows of `points`).
 std::vector<double> nearestNeighbourDistances(const PointMatrix& points);
 
+/// The anchor figures (issue 9, Testing/data/anchor-ellipsoids): the fraction of the variance
+/// outside the two leading PCA modes of the world particle files (one per shape; `modePercent`:
+/// the first five modes in percent of the total), ...
+double varianceOutsideTwoModes(const std::vector<std::string>& worldFiles, Vector* modePercent = nullptr);
+/// ... the mean over shapes of std / mean of every particle's nearest-neighbour distance
+/// (population std), ...
+double spacingCV(const std::vector<std::string>& localFiles);
+/// ... and the mean |DT| (trilinear in the DT itself) at the local particles of every shape.
+double meanAbsDT(const std::vector<std::string>& localFiles, const std::vector<std::string>& dts);
+
 /// Parse the parameter file at `path` with the optimize table and run it (no progress output).
 RunSummary runParameterFile(const std::string& path, RunOptions options = {});
 /// A parameter file: <inputs> (the file names of `inputs`, relative to the file's folder),

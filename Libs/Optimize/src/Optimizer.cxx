@@ -388,7 +388,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
         radius = std::min(rMax, 2 * radius);
         gather(radius);
       }
-      if (options_.sigmaRestartNeighbors > 0 && int(nbs.size()) > options_.sigmaRestartNeighbors) {
+      if (options_.sigmaRestartNeighbors > 0 && int(found.size()) > options_.sigmaRestartNeighbors) {
         // A kernel far wider than the spacing of its neighbourhood: the likelihood has a second,
         // wide maximum, and Newton warm-started there stays there and widens every iteration
         // (a runaway to a kernel over the whole shape, each update visiting every particle). Start

@@ -5,3 +5,12 @@ add_executable(pssm-bench-optimize OptimizeBenchmark.cxx)
 target_link_libraries(pssm-bench-optimize PRIVATE ParticleSSM::Optimize pssmToolSupport)
 pssm_target_warnings(pssm-bench-optimize)
 set_target_properties(pssm-bench-optimize PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The anchor ellipsoids' quality figures for Examples/benchmarks/anchor-side-by-side.sh.
+if(TARGET pssmOptimizeTestSupport OR EXISTS ${PROJECT_SOURCE_DIR}/Testing/Optimize/OptimizeTestSupport.cxx)
+  add_executable(pssm-bench-anchor-measure AnchorMeasure.cxx)
+  target_link_libraries(pssm-bench-anchor-measure PRIVATE pssmOptimizeTestSupport)
+  target_include_directories(pssm-bench-anchor-measure PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Optimize)
+  pssm_target_warnings(pssm-bench-anchor-measure)
+  set_target_properties(pssm-bench-anchor-measure PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()

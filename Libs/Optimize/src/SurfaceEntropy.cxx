@@ -14,8 +14,9 @@ template <unsigned D>
 double SurfaceEntropy<D>::estimateSigma(const Point& x, const Neighbors& neighbors, double sigma0) const {
   const double lo = options_.minSigma, hi = options_.maxSigma;
   double sigma = std::min(std::max(sigma0, lo), hi);
-  // squared scaled distances, computed once
-  std::vector<double> d2(neighbors.size());
+  // squared scaled distances, computed once (a per-thread buffer: no allocation per particle)
+  thread_local std::vector<double> d2;
+  d2.resize(neighbors.size());
   bool any = false;
   for (size_t j = 0; j < neighbors.size(); ++j) {
     const auto& nb = neighbors[j];

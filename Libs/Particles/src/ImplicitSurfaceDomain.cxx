@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -280,7 +281,34 @@ void evaluateSpline(const ScalarGrid<D>& coeff, const MatrixD<D>& M,
 template <unsigned D>
 void ImplicitSurfaceDomain<D>::evaluate(const Point& x, double* value, Point* gradient,
                                         Mat* hessian) const {
-  evaluateSpline<D>(coeff_, indexFromPhysical_, x, value, gradient, hessian);
+  if (hessian) {
+    evaluateSpline<D>(coeff_, indexFromPhysical_, x, value, gradient, hessian);
+    return;
+  }
+  // A move asks for the same points several times (validity of the start, the clamp, the
+  // projection's first and last point, validity of the result, its normal): the last two
+  // points' value and gradient, per thread. The spline's value does not depend on whether the
+  // gradient is asked for, so the answers are bit for bit those of a fresh evaluation.
+  struct Entry {
+    std::uint64_t serial = 0;
+    Point x, gradient;
+    double value = 0;
+  };
+  thread_local Entry memo[2];
+  thread_local int newest = 0;
+  for (const Entry& e : memo)
+    if (e.serial == serial_ && e.x == x) {
+      if (value) *value = e.value;
+      if (gradient) *gradient = e.gradient;
+      return;
+    }
+  newest ^= 1;
+  Entry& e = memo[newest];
+  evaluateSpline<D>(coeff_, indexFromPhysical_, x, &e.value, &e.gradient, nullptr);
+  e.serial = serial_;
+  e.x = x;
+  if (value) *value = e.value;
+  if (gradient) *gradient = e.gradient;
 }
 
 template <unsigned D>
@@ -352,6 +380,8 @@ void ImplicitSurfaceDomain<D>::initialize(const ScalarGrid<D>& dt, const std::st
   geometry_.values.clear();
   geometry_.values.shrink_to_fit();
   coeff_ = bsplineCoefficients<D>(padLinearly(dt, kPad));
+  static std::atomic<std::uint64_t> serials{0};
+  serial_ = ++serials;
 }
 
 template <unsigned D>

@@ -8,7 +8,7 @@
 //                                                   mean vs regression vs mixed-effects iteration cost
 //   pssm-bench-optimize realistic [shapes] [iterations] [particles,particles,...] [iterations per split]
 //                                                   80^3..128^3 ellipsoid DTs, 128..4096 particles
-//                                                   (default 4 shapes, 20 iterations, 128..4096, 10)
+//                                                   (default 4 shapes, 20 iterations, 128..4096, 100)
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -296,7 +296,7 @@ int main(int argc, char** argv) {
                         argc > 4 ? std::atoi(argv[4]) : 50);
     if (mode == "realistic")
       return realistic(argc > 2 ? std::atoi(argv[2]) : 4, argc > 3 ? std::atoi(argv[3]) : 20,
-                       parseList(argc > 4 ? argv[4] : "128,256,512,1024,2048,4096"), argc > 5 ? std::atoi(argv[5]) : 10);
+                       parseList(argc > 4 ? argv[4] : "128,256,512,1024,2048,4096"), argc > 5 ? std::atoi(argv[5]) : 100);
     if (mode == "scaling") return scaling(argc > 2 ? std::atoi(argv[2]) : 20);
     if (mode == "defaults") return defaults(argc > 2 ? argv[2] : "/tmp/pssm-bench-optimize");
     if (mode == "point" && argc > 4) {

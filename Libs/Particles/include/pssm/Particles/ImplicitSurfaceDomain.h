@@ -5,6 +5,7 @@
 // gradient and Hessian are exact derivatives of one C2 function: Newton projection converges
 // quadratically and finite-difference checks of the derivatives hold to rounding. See
 // docs/algorithms/implicit-domain.md. No ITK in this header: images are read in the .cxx.
+#include <cstdint>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -91,6 +92,7 @@ private:
   ImplicitDomainOptions options_;
   ScalarGrid<D> geometry_;       // input image geometry, no values
   ScalarGrid<D> coeff_;          // cubic B-spline coefficients of the padded DT
+  std::uint64_t serial_ = 0;     // unique per constructed coefficient set (evaluate's memo)
   // Smoothed spline for curvatures, built once on first use from the DT values, which are
   // recovered exactly from coeff_ (no second copy of the image is kept).
   const ScalarGrid<D>& curvatureCoefficients() const;

@@ -424,7 +424,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
         // this particle's estimate afresh from its nearest weighted neighbour's distance.
         double nearest = std::numeric_limits<double>::infinity();
         for (const auto& nb : nbs)
-          if (nb.weight > 0) nearest = std::min(nearest, nb.kappa * entropy.offset(x, xKey, nb).norm());
+          if (nb.weight > 0) nearest = std::min(nearest, nb.kappa * entropy.currentOffset(x, xKey, nb).norm());
         const double restart = std::min(rMax, options_.neighborhoodToSigma * nearest / (curv ? kappaI / 1.3 : 1.0));
         if (nearest > 0 && restart < radius) {
           sigma0 = nearest;

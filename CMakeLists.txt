@@ -42,6 +42,7 @@ if(NOT TARGET tinyxml2::tinyxml2)
                         INTERFACE_INCLUDE_DIRECTORIES ${TINYXML2_INCLUDE_DIR})
 endif()
 find_package(CLI11 CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
 # Header-only; used in .cxx files only (JSON outputs and the tests that read them back).
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta

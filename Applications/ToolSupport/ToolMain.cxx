@@ -14,7 +14,9 @@ namespace pssm::tool {
 
 Tool::Tool(std::string name, std::string summary) : name_(std::move(name)), app_(std::move(summary), name_) {
   app_.set_version_flag("--version", std::string(name_) + " (ParticleSSM) " + PSSM_VERSION_STRING);
-  app_.add_option("--threads", threads_, "Number of threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app_.add_option("--threads", threads_,
+                  "Number of threads (default: all cores; at most " + std::to_string(kMaxThreadCount) + ")")
+      ->check(CLI::Range(0, kMaxThreadCount));
   app_.add_option("-v,--verbosity", verbosity_, "0 errors only, 1 progress (default), 2 details, 3 debug")
       ->check(CLI::Range(0, 3));
   app_.add_flag("-q,--quiet", quiet_, "Same as --verbosity 0");
@@ -62,6 +64,7 @@ int Tool::main(int argc, char** argv, const std::function<int()>& body) {
   Logger::instance().setVerbosity(verbosity_ == 1 ? 1 : verbosity_);
   Progress::setVerbosity(verbosity_);
   setThreadCount(threads_);
+  installTemporaryCleanup();  // SIGINT/SIGTERM/SIGHUP remove half-written temporaries
   try {
     return body();
   } catch (const std::exception& e) {
@@ -84,6 +87,9 @@ int Tool::main(int argc, char** argv, const std::function<int()>& body) {
 
 bool Tool::handleStandardModes(const Parameters& params) {
   if (!dumpPath_.empty()) {
+    std::vector<FileRole> inputs = params.inputFiles();
+    if (!paramFile_.empty()) inputs.push_back({paramFile_, "parameter file"});
+    ensureOutputsSafe({{dumpPath_, "--dump-params"}}, inputs);
     const std::string xml = params.toXml();
     writeFileAtomically(dumpPath_, [&](std::ostream& o) { o << xml; });
     log::info("resolved parameters written to " + dumpPath_);

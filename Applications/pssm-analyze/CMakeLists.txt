@@ -1,1 +1,1 @@
-pssm_add_tool(NAME pssm-analyze SOURCES main.cxx LIBS pssmToolSupport ParticleSSM::Analyze)
+pssm_add_tool(NAME pssm-analyze SOURCES main.cxx LIBS pssmToolSupport ParticleSSM::Analyze ParticleSSM::MeshIO)

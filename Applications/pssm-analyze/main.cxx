@@ -14,6 +14,7 @@
 #include "pssm/Analyze/Report.h"
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/Logger.h"
+#include "pssm/IO/MeshIO.h"
 
 namespace {
 
@@ -51,6 +52,10 @@ std::vector<std::string> particleArgs(const std::vector<std::string>& args) {
   return args;
 }
 
+std::vector<std::string> particleArgsOrEmpty(const std::vector<std::string>& args) {
+  return args.empty() ? args : particleArgs(args);
+}
+
 // --ground-truth / --ground-truth-transforms: files as given (same order as the particles), or one
 // directory whose files are matched to the particle files by name: the file whose stem is the
 // longest prefix of the particle file's stem followed by '_' or the end ("ell_03" for
@@ -77,6 +82,17 @@ std::vector<std::string> matchedArgs(const std::string& flag, const std::vector<
     out.push_back(best);
   }
   return out;
+}
+
+// --correspondence-error's outputs, checked against its inputs before any work.
+void checkCorrespondenceOutputs(const std::string& dir, const std::vector<std::vector<std::string>>& inputLists) {
+  std::vector<pssm::FileRole> inputs;
+  for (const auto& list : inputLists)
+    for (const auto& f : list) inputs.push_back({f, "input"});
+  std::vector<pssm::FileRole> outputs;
+  for (const char* name : {"correspondence_error.csv", "correspondence_coverage.csv", "correspondence_error.json"})
+    outputs.push_back({(fs::path(dir) / name).string(), "output"});
+  pssm::ensureOutputsSafe(outputs, inputs);
 }
 
 // --correspondence-error's outputs: the two tables, the JSON summary and two lines on stdout.
@@ -128,8 +144,9 @@ int main(int argc, char** argv) {
       const auto transforms =
           ceTransforms.empty() ? std::vector<std::string>() : matchedArgs("--ground-truth-transforms", ceTransforms,
                                                                           particles, ".transform.txt");
-      writeCorrespondenceOnly(correspondenceErrorFromFiles(particles, truth, transforms),
-                              outputDir ? fs::absolute(*outputDir).string() : fs::current_path().string());
+      const std::string dir = outputDir ? fs::absolute(*outputDir).string() : fs::current_path().string();
+      checkCorrespondenceOutputs(dir, {particles, truth, transforms});
+      writeCorrespondenceOnly(correspondenceErrorFromFiles(particles, truth, transforms), dir);
       return 0;
     }
     if (tool.parameterFile().empty())
@@ -142,9 +159,29 @@ int main(int argc, char** argv) {
         throw ParseError("command line", 0, "output_dir", "--output-dir: " + e.issues().front().message);
       }
     }
+    if (tool.dumpPath().empty()) {
+      // the meshes are read late (reconstruction, report): their structure is checked now, and
+      // in --validate (a bad PLY would otherwise abort inside VTK's reader)
+      if (params.given("mesh_files"))
+        for (const auto& m : params.getPathList("mesh_files")) checkMeshFile(m);
+      if (params.given("template_mesh")) checkMeshFile(params.getPath("template_mesh"));
+    }
     if (tool.handleStandardModes(params)) return 0;
     AnalysisSettings settings = analysisSettings(params);
     if (settings.outputDir.empty()) settings.outputDir = std::filesystem::current_path().string();
+    if (correspondenceOnly) {
+      std::vector<std::string> ins = settings.pointFiles;
+      for (const auto* list : {&settings.groundTruthPointFiles, &settings.groundTruthFiles, &settings.groundTruthTransforms})
+        ins.insert(ins.end(), list->begin(), list->end());
+      checkCorrespondenceOutputs(settings.outputDir, {ins, particleArgsOrEmpty(ceParticles)});
+    } else {
+      // the analysis names its files itself (tables, mode and group particle files, the report's
+      // pictures) inside output_dir: no input may lie there
+      std::vector<FileRole> inputs;
+      for (const auto& f : params.inputFiles())
+        if (f.role != "parameter file") inputs.push_back(f);  // no output of the analysis has its name
+      ensureOutputDirectorySafe({settings.outputDir, "output_dir"}, inputs);
+    }
     if (correspondenceOnly) {
       if (!ceParticles.empty()) settings.groundTruthPointFiles = particleArgs(ceParticles);
       const auto& compared = settings.groundTruthPointFiles.empty() ? settings.pointFiles : settings.groundTruthPointFiles;

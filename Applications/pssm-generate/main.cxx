@@ -50,9 +50,11 @@ int main(int argc, char** argv) {
     std::istringstream xml(params.toXml());
     for (std::string line; std::getline(xml, line);)
       if (line.find("<output_dir>") == std::string::npos) w.parametersXml += line + "\n";
-    if (!tool.parameterFile().empty())  // e.g. rerunning DIR/generate-params.xml into DIR with --force
-      for (const auto& f : generate::plannedOutputs(cohort, w))
-        ensureNotOverwritingInput((std::filesystem::path(w.outputDir) / f).string(), tool.parameterFile());
+    // e.g. rerunning DIR/generate-params.xml into DIR with --force; outputs that are devices
+    std::vector<FileRole> outputs;
+    for (const auto& f : generate::plannedOutputs(cohort, w))
+      outputs.push_back({(std::filesystem::path(w.outputDir) / f).string(), "output"});
+    ensureOutputsSafe(outputs, params.inputFiles());
     generate::writeCohort(cohort, w);
     return 0;
   });

@@ -41,6 +41,16 @@ void writeCsv(const std::string& path, const std::vector<std::string>& names,
 
 }  // namespace
 
+void checkFiles(const RunOptions& o, const std::string& parameterFile) {
+  ensureOutputsSafe({{o.output, "--output"}, {o.csv, "--csv"}},
+                    {{o.mesh, "mesh"},
+                     {o.landmarks, "landmarks"},
+                     {o.sourcePoints, "source points"},
+                     {o.curvePoints, "curve points"},
+                     {parameterFile, "parameter file"}});
+  checkMeshFile(o.mesh);
+}
+
 int run(const RunOptions& o) {
   TriangleMesh mesh = readMesh(o.mesh);
   if (o.repair) {
@@ -48,8 +58,6 @@ int run(const RunOptions& o) {
     mesh = repairMesh(mesh, {}, &report);
     if (report.changed()) log::warning(o.mesh + ": " + report.summary() + "; vertex indices refer to the repaired mesh");
   }
-  for (const auto& out : {o.output, o.csv})
-    if (!out.empty()) ensureNotOverwritingInput(out, o.mesh);
 
   Eigen::VectorXd speed;
   const Eigen::VectorXd* speedPtr = nullptr;

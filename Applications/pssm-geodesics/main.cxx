@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
     params.validate(issues, {});
     if (!issues.empty()) throw ParseError(issues);
     const geodesics::RunOptions options = geodesics::runOptions(params);
+    if (tool.dumpPath().empty()) geodesics::checkFiles(options, paramFile);
     if (tool.handleStandardModes(params)) return 0;
     return geodesics::run(options);
   });

@@ -9,3 +9,5 @@ pssm_add_component(NAME ImageIO
   PUBLIC_DEPS ParticleSSM::Common)
 target_include_directories(pssmImageIO SYSTEM PUBLIC "$<BUILD_INTERFACE:${ITK_INCLUDE_DIRS}>")
 target_link_libraries(pssmImageIO PUBLIC "$<BUILD_INTERFACE:ITKCommon>" PRIVATE ${ITK_LIBRARIES})
+# zlib (private): the gzip integrity check of compressed image data (src/CompressedData.cxx).
+target_link_libraries(pssmImageIO PRIVATE ZLIB::ZLIB)

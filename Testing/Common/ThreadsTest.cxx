@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "pssm/Common/Exceptions.h"
+
 namespace pssm {
 
 namespace {
@@ -35,6 +37,14 @@ TEST(Threads, ZeroOrNegativeMeansAllCores) {
   setThreadCount(-2);
   EXPECT_EQ(threadCount(), hardwareThreads());
   EXPECT_GE(hardwareThreads(), 1);
+}
+
+TEST(Threads, CountAboveTheLimitIsRefusedAndLeavesTheCountAsItWas) {
+  setThreadCount(2);
+  EXPECT_THROW(setThreadCount(kMaxThreadCount + 1), InvalidArgument);
+  EXPECT_THROW(setThreadCount(100000), InvalidArgument);
+  EXPECT_EQ(threadCount(), 2);
+  setThreadCount(0);
 }
 
 }  // namespace pssm

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "pssm/Common/Exceptions.h"
+#include "pssm/Common/Memory.h"
 #include "pssm/IO/Parameters.h"
 
 namespace pssm::generate {
@@ -58,6 +60,27 @@ Grid makeGrid(const GenerateOptions& o, const Cohort& c) {
       hi_[a] = k ? std::max(hi_[a], h[a]) : h[a];
     }
   }
+  // The grid's size from <spacing> (and <padding>) when <size> is empty: checked as a double
+  // first, so a tiny spacing is refused with the size it asks for instead of overflowing.
+  double voxels = 1;
+  std::string dims;
+  for (int a = 0; a < dim; ++a) {
+    const double sp = perAxis(o.spacing, a, 1.0), c = perAxis(o.center, a, 0.0);
+    double n = 0;
+    if (!o.size.empty()) n = o.size.size() == 1 ? o.size[0] : o.size[static_cast<size_t>(a)];
+    else if (o.origin.empty()) n = std::ceil((hi_[a] - c) / sp) - std::floor((lo_[a] - c) / sp) + 2 + 2.0 * o.padding;
+    else n = std::ceil((hi_[a] - perAxis(o.origin, a, 0)) / sp) + 1 + o.padding;
+    n = std::max(n, 2.0);
+    if (n > double(std::numeric_limits<int>::max()))
+      throw InvalidArgument(std::string(o.size.empty() ? "tag <spacing>" : "tag <size>") + ": the image grid would have " +
+                            formatDouble(n) + " voxels along axis " + std::to_string(a) + ", more than an image can hold");
+    voxels *= n;
+    dims += (a ? "x" : "") + formatDouble(n);
+  }
+  const std::string tag = o.size.empty() ? "tag <spacing>" : "tag <size>";
+  // per shape at once: the voxel values (float), their ITK image (float) and, for a surface,
+  // VTK's copy of the field (float)
+  ensureMemoryFits(voxels * 3 * sizeof(float), tag + ": an image grid of " + dims + " voxels");
   for (int a = 0; a < dim; ++a) {
     const double sp = perAxis(o.spacing, a, 1.0), c = perAxis(o.center, a, 0.0);
     g.spacing[a] = sp;

@@ -302,6 +302,12 @@ void checkFamily(const Parameters& p, Family f, Issues& out) {
     case Family::Sphere: {
       const size_t n = p.getDoubleList("sphere_radii").size();
       if (n == 0) out.push_back(p.issue("sphere_radii", "tag <sphere_radii> needs at least one radius"));
+      // one sphere per radius: the radii count is the shape count, with <count>'s limit
+      const ParamSpec* countSpec = p.table().find("count");
+      if (countSpec && double(n) > countSpec->maxValue)
+        out.push_back(p.issue("sphere_radii", "tag <sphere_radii> lists " + std::to_string(n) +
+                                                  " radii, more than the limit of " +
+                                                  formatDouble(countSpec->maxValue) + " shapes (<count>)"));
       if (p.given("count") && static_cast<size_t>(count) != n)
         out.push_back(p.issue("count", "tag <count> is " + std::to_string(count) + " but <sphere_radii> has " +
                                            std::to_string(n) + " radii"));

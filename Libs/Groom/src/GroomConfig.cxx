@@ -92,12 +92,19 @@ std::string parentDir(const std::string& path) { return fs::path(path).parent_pa
 struct XmlDoc {
   tinyxml2::XMLDocument doc;
   explicit XmlDoc(const std::string& path) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw IOError(path + ": groom file does not exist");
-    if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    const std::string text = readParameterFileText(path, "groom file");
+    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
       throw ParseError(path, doc.ErrorLineNum(), "", std::string("malformed XML: ") + doc.ErrorStr());
   }
 };
+
+/// Attributes, which no element of a groom file takes.
+void checkNoAttributes(const tinyxml2::XMLElement* e, const std::string& file, const std::string& context,
+                       std::vector<ParseIssue>& issues) {
+  if (const auto* a = e->FirstAttribute())
+    issues.push_back({file, e->GetLineNum(), e->Name(),
+                      context + "<" + e->Name() + "> has attribute '" + a->Name() + "'; groom file elements take no attributes"});
+}
 
 /// Parameters of `table` from the child elements of `parent` (skipping `skip`), with file:line issues.
 Parameters fromElement(const tinyxml2::XMLElement* parent, const ParameterTable& table, const std::string& file,
@@ -112,6 +119,11 @@ Parameters fromElement(const tinyxml2::XMLElement* parent, const ParameterTable&
       continue;
     }
     lines[key] = e->GetLineNum();
+    checkNoAttributes(e, file, context, issues);
+    if (e->FirstChildElement()) {
+      issues.push_back({file, e->GetLineNum(), key, context + "<" + key + "> must hold text, not nested elements"});
+      continue;
+    }
     try {
       p.set(key, e->GetText() ? e->GetText() : "");
     } catch (const ParseError& err) {
@@ -143,7 +155,8 @@ std::vector<std::string> globInputs(const std::string& dir, const std::string& p
 
 bool isNativeGroomFile(const std::string& path) {
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) return false;
+  const std::string text = readParameterFileText(path, "groom file");
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return false;
   const auto* root = doc.FirstChildElement("groom");
   return root && root->FirstChildElement("steps");
 }
@@ -154,9 +167,19 @@ GroomSetup loadNativeGroom(const std::string& path) {
   if (!root || !root->FirstChildElement("steps"))
     throw ParseError(path, 1, "groom", "a native groom file has a <groom> root element with a <steps> child");
   std::vector<ParseIssue> issues;
+  for (const auto* other = x.doc.FirstChildElement(); other; other = other->NextSiblingElement())
+    if (other != root)
+      issues.push_back({path, other->GetLineNum(), other->Name(),
+                        std::string("a second root element <") + other->Name() + "> (line " +
+                            std::to_string(root->GetLineNum()) + " opened <groom>; a groom file has one root element)"});
+  for (const auto* n = x.doc.FirstChild(); n; n = n->NextSibling())
+    if (const auto* t = n->ToText())
+      issues.push_back({path, t->GetLineNum(), "", "text outside the <groom> element"});
+  checkNoAttributes(root, path, "", issues);
   Parameters job = fromElement(root, groomTable(), path, "", issues, "steps");
   GroomSetup setup;
   const auto* steps = root->FirstChildElement("steps");
+  checkNoAttributes(steps, path, "", issues);
   if (steps->NextSiblingElement("steps")) issues.push_back({path, steps->NextSiblingElement("steps")->GetLineNum(), "steps", "<steps> is given twice"});
   for (auto* e = steps->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const StepInfo* info = findStep(e->Name());
@@ -167,6 +190,7 @@ GroomSetup loadNativeGroom(const std::string& path) {
       continue;
     }
     std::vector<ParseIssue> stepIssues;
+    checkNoAttributes(e, path, "step <" + info->name + ">: ", stepIssues);
     Parameters p = fromElement(e, info->table(), path, "step <" + info->name + ">: ", stepIssues);
     if (!stepIssues.empty()) {
       issues.insert(issues.end(), stepIssues.begin(), stepIssues.end());
@@ -201,6 +225,7 @@ GroomSetup loadNativeGroom(const std::string& path) {
   setup.job.reportPath = job.getString("report").empty() ? (fs::path(outDir) / "groom_report.csv").string() : job.getPath("report");
   if (!job.getString("transform_file").empty()) setup.job.cohortTransformFile = job.getPath("transform_file");
   setup.job.writeTransforms = job.getBool("write_transforms");
+  setup.job.parameterFile = path;
   return setup;
 }
 
@@ -254,6 +279,7 @@ GroomSetup loadV14Groom(const std::string& path, const std::vector<std::string>&
   if (!setup.job.outputs.empty())
     setup.job.reportPath = (fs::path(setup.job.outputs.front()).parent_path() / "groom_report.csv").string();
   if (p.given("verbose")) setup.verbose = p.getInt("verbose");
+  setup.job.parameterFile = path;
   return setup;
 }
 

@@ -145,6 +145,7 @@ void removeAll(const std::vector<std::vector<PendingFile>>& pending) {
     for (const auto& f : list) {
       std::error_code ec;
       fs::remove(f.tmp, ec);
+      forgetTemporary(f.tmp);
     }
 }
 }  // namespace
@@ -185,8 +186,32 @@ unsigned Pipeline::checkHeaders(const GroomJob& job, std::vector<std::pair<std::
   return dim;
 }
 
+void Pipeline::checkOutputs(const GroomJob& job, const std::vector<std::string>& names) const {
+  // Outputs must be distinct, must not overwrite any input or the parameter file, and must be
+  // regular files where they exist: all checked before anything is read or written.
+  std::set<std::string> outs;
+  std::vector<FileRole> inputs;
+  for (const auto& in : job.inputs) inputs.push_back({in, "image"});
+  if (!job.parameterFile.empty()) inputs.push_back({job.parameterFile, "parameter file"});
+  for (std::size_t i = 0; i < job.inputs.size() && i < job.outputs.size(); ++i) {
+    const std::string canon = fs::weakly_canonical(fs::absolute(job.outputs[i])).string();
+    if (!outs.insert(canon).second)
+      throw InvalidArgument(describe(names[i], job.inputs[i], "output '" + job.outputs[i] + "' is also the output of another subject"));
+  }
+  std::vector<FileRole> outputs;
+  for (std::size_t i = 0; i < job.inputs.size() && i < job.outputs.size(); ++i) {
+    outputs.push_back({job.outputs[i], "distance transform of subject " + names[i]});
+    if (job.writeTransforms)
+      outputs.push_back({companionPath(job.outputs[i], ".transform.txt"), "transform of subject " + names[i]});
+  }
+  outputs.push_back({job.reportPath, "report"});
+  outputs.push_back({job.cohortTransformFile, "transform_file"});
+  ensureOutputsSafe(outputs, inputs);
+}
+
 void Pipeline::checkInputs(const GroomJob& job) const {
   check();
+  checkOutputs(job, subjectNames(job.inputs));
   std::vector<std::pair<std::string, int>> failures;
   checkHeaders(job, failures);
   const std::vector<std::string> names = subjectNames(job.inputs);
@@ -220,22 +245,7 @@ GroomResult Pipeline::run(const GroomJob& job) {
     r.output = job.outputs[i];
     if (job.writeTransforms) r.transformPath = companionPath(r.output, ".transform.txt");
   }
-  // Outputs must be distinct and must not overwrite any input.
-  std::set<std::string> outs;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string canon = fs::weakly_canonical(fs::absolute(job.outputs[i])).string();
-    if (!outs.insert(canon).second)
-      throw InvalidArgument(describe(names[i], job.inputs[i], "output '" + job.outputs[i] + "' is also the output of another subject"));
-    for (const auto& out : {job.outputs[i], result.subjects[i].transformPath})
-      if (!out.empty())
-        for (const auto& in : job.inputs) {
-          try {
-            ensureNotOverwritingInput(out, in);
-          } catch (const InvalidArgument& e) {
-            throw InvalidArgument(describe(names[i], job.inputs[i], e.what()));
-          }
-        }
-  }
+  checkOutputs(job, names);
 
   for (const auto& s : steps_) s->checkSubjects(names);
 
@@ -378,6 +388,7 @@ GroomResult Pipeline::run(const GroomJob& job) {
       for (const auto& f : pending[i]) {
         std::error_code ec;
         fs::remove(f.tmp, ec);
+        forgetTemporary(f.tmp);
       }
       log::error(describe(names[i], job.inputs[i], failures[i].message));
       continue;
@@ -386,6 +397,7 @@ GroomResult Pipeline::run(const GroomJob& job) {
       std::error_code ec;
       fs::rename(f.tmp, f.final, ec);
       if (ec) throw IOError("cannot rename temporary file to '" + f.final + "': " + ec.message());
+      forgetTemporary(f.tmp);
     }
     for (const auto& w : r.warnings) log::warning("subject " + r.name + ": " + w);
   }

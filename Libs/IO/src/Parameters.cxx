@@ -84,10 +84,27 @@ static bool parseBoolToken(const std::string& t, bool& out) {
 }
 
 // Check one value's text against its spec; returns "" or a message.
+static std::size_t countWords(const std::string& s) {
+  std::size_t n = 0;
+  bool inWord = false;
+  for (char c : s) {
+    const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+    if (!space && !inWord) ++n;
+    inWord = !space;
+  }
+  return n;
+}
+
 static std::string checkValue(const ParamSpec& spec, const std::string& text) {
   const std::string t = trim(text);
-  auto tokens = splitWs(t);
   const bool list = isListType(spec.type);
+  if (list) {
+    const std::size_t n = countWords(t);
+    if (n > kMaxListValues)
+      return "tag <" + spec.key + "> lists " + std::to_string(n) + " values, more than the limit of " +
+             std::to_string(kMaxListValues);
+  }
+  auto tokens = splitWs(t);
   if (!list && spec.type != ParamType::String && spec.type != ParamType::Path) {
     if (tokens.empty()) {
       const std::string name = paramTypeName(spec.type);
@@ -295,6 +312,20 @@ std::string Parameters::toXml() const {
   return o.str();
 }
 
+std::vector<FileRole> Parameters::inputFiles() const {
+  std::vector<FileRole> out;
+  for (const auto& s : table_->specs()) {
+    if (!s.mustExist || !has(s.key)) continue;
+    if (s.type == ParamType::PathList) {
+      for (const auto& f : getPathList(s.key)) out.push_back({f, "tag <" + s.key + ">"});
+    } else if (s.type == ParamType::Path && !getString(s.key).empty()) {
+      out.push_back({getPath(s.key), "tag <" + s.key + ">"});
+    }
+  }
+  if (!file_.empty()) out.push_back({file_, "parameter file"});
+  return out;
+}
+
 void Parameters::validate(std::vector<ParseIssue>& issues, const ParseOptions& options, bool crossChecks) const {
   bool allRequired = true;
   for (const auto& s : table_->specs()) {
@@ -377,7 +408,13 @@ Parameters parseParameterText(const std::string& text, const std::string& fileNa
   int elementCount = 0;
   for (auto* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) ++elementCount;
   const auto* first = doc.FirstChildElement();
-  if (elementCount == 1 && !table.find(first->Name()) && first->FirstChildElement()) holder = first;
+  if (elementCount == 1 && !table.find(first->Name()) && first->FirstChildElement()) {
+    holder = first;
+    if (first->FirstAttribute())
+      issues.push_back({fileName, first->GetLineNum(), "",
+                        std::string("root element <") + first->Name() + "> has attribute '" +
+                            first->FirstAttribute()->Name() + "'; parameter files take no attributes"});
+  }
 
   std::map<std::string, int> seen;  // key -> line first given
   std::vector<std::string> ignoredGiven;
@@ -438,15 +475,31 @@ Parameters parseParameterText(const std::string& text, const std::string& fileNa
   return params;
 }
 
-Parameters parseParameterFile(const std::string& path, const ParameterTable& table, const ParseOptions& options) {
+std::string readParameterFileText(const std::string& path, const std::string& what) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw IOError(path + ": parameter file does not exist");
-  if (fs::is_directory(path, ec)) throw IOError(path + ": is a directory, not a parameter file");
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw IOError(path + ": " + what + " does not exist");
+  if (fs::is_directory(st)) throw IOError(path + ": is a directory, not a " + what);
+  if (!fs::is_regular_file(st))
+    throw IOError(path + ": " + what + " is not a regular file (" +
+                  (fs::is_fifo(st) ? "a FIFO" : fs::is_character_file(st) || fs::is_block_file(st) ? "a device" : "a special file") +
+                  ")");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw IOError(path + ": cannot read " + what);
+  if (size > kMaxParameterFileBytes)
+    throw IOError(path + ": " + what + " is " + std::to_string(size) + " bytes, more than the limit of " +
+                  std::to_string(kMaxParameterFileBytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IOError(path + ": cannot read parameter file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseParameterText(ss.str(), path, table, options);
+  if (!in) throw IOError(path + ": cannot read " + what);
+  // Read at most the limit, even if the file grows meanwhile.
+  std::string text(std::size_t(size), '\0');
+  in.read(text.data(), std::streamsize(size));
+  text.resize(std::size_t(in.gcount()));
+  return text;
+}
+
+Parameters parseParameterFile(const std::string& path, const ParameterTable& table, const ParseOptions& options) {
+  return parseParameterText(readParameterFileText(path), path, table, options);
 }
 
 }  // namespace pssm

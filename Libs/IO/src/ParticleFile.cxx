@@ -1,5 +1,7 @@
 #include "pssm/IO/ParticleFile.h"
 
+#include <Eigen/LU>
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -91,18 +93,39 @@ std::vector<PointMatrix> readParticleSet(const std::vector<std::string>& paths, 
   return out;
 }
 
+// A transform that maps every point to a plane, a line or a point (an all-zero matrix, say)
+// cannot be a groomed -> original or Procrustes transform: refused, as are non-finite entries.
+static void checkTransform(const Matrix4& T, const std::string& path, int line, const std::string& which) {
+  if (!T.allFinite()) throw ParseError(path, line, "", which + " has non-finite entries");
+  const double det = T.topLeftCorner<3, 3>().determinant();
+  const double scale = T.topLeftCorner<3, 3>().cwiseAbs().maxCoeff();
+  if (!(std::fabs(det) > 1e-12 * scale * scale * scale))
+    throw ParseError(path, line, "", which + " is singular (the determinant of its 3x3 part is " + formatDouble(det) +
+                                         "; an all-zero transform?)");
+}
+
 std::vector<Matrix4> readTransformFile(const std::string& path) {
   std::ifstream in = openInput(path, true);
   std::int32_t n = 0;
   in.read(reinterpret_cast<char*>(&n), sizeof n);
   if (!in || n < 0 || n > 10000000) throw ParseError(path, 0, "", "not a transform file (bad count)");
+  // the declared count against the file's size, before allocating for it
+  in.seekg(0, std::ios::end);
+  const std::uint64_t size = std::uint64_t(in.tellg());
+  in.seekg(sizeof n);
+  const std::uint64_t need = sizeof n + std::uint64_t(n) * 16 * sizeof(double);
+  if (size < need)
+    throw ParseError(path, 0, "", "transform file is truncated: it declares " + std::to_string(n) + " transforms (" +
+                                      std::to_string(need) + " bytes) but has " + std::to_string(size) + " bytes");
   std::vector<Matrix4> out(n);
+  int k = 0;
   for (auto& T : out) {
     double v[16];
     in.read(reinterpret_cast<char*>(v), sizeof v);
     if (!in) throw ParseError(path, 0, "", "transform file is truncated");
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) T(r, c) = v[r * 4 + c];
+    checkTransform(T, path, 0, "transform " + std::to_string(k++));
   }
   if (in.peek() != std::char_traits<char>::eof())
     throw ParseError(path, 0, "", "transform file has data after its " + std::to_string(n) + " transforms");
@@ -128,7 +151,9 @@ void writeTransformFile(const std::string& path, const std::vector<Matrix4>& tra
 Matrix4 readTransformText(const std::string& path) {
   PointMatrix m = readParticles(path, 4);
   if (m.rows() != 4) throw ParseError(path, 0, "", "a transform file holds 4 rows of 4 numbers");
-  return Matrix4(m);
+  const Matrix4 T(m);
+  checkTransform(T, path, 0, "the transform");
+  return T;
 }
 
 void writeTransformText(const std::string& path, const Matrix4& T) {

@@ -18,6 +18,8 @@
 
 #include "pssm/Common/AtomicFile.h"
 #include "pssm/Common/Exceptions.h"
+#include "pssm/Common/Memory.h"
+#include "CompressedData.h"
 
 namespace pssm {
 
@@ -82,6 +84,16 @@ typename FloatImage<D>::Pointer readImage(const std::string& path) {
   if (io->GetNumberOfComponents() != 1)
     throw IOError(path + ": image has " + std::to_string(io->GetNumberOfComponents()) +
                   " components per voxel; a scalar image is expected");
+  // Declared sizes against memory, before ITK allocates the file's buffer and the float image.
+  double voxels = 1;
+  std::string dims;
+  for (unsigned d = 0; d < dim; ++d) {
+    voxels *= double(io->GetDimensions(d));
+    dims += (d ? "x" : "") + std::to_string(io->GetDimensions(d));
+  }
+  const double componentBytes = double(io->GetComponentSize());
+  ensureMemoryFits(voxels * (sizeof(float) + componentBytes), path + " (image header: " + dims + " voxels)");
+  detail::checkCompressedImageData(path, std::uint64_t(voxels * componentBytes));
   using Reader = itk::ImageFileReader<FloatImage<D>>;
   auto reader = Reader::New();
   reader->SetFileName(path);

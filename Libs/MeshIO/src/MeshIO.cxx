@@ -1,5 +1,6 @@
 #include "pssm/IO/MeshIO.h"
 
+#include <Eigen/Geometry>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
@@ -30,8 +31,10 @@
 
 #include "pssm/Common/AtomicFile.h"
 #include "pssm/Common/Exceptions.h"
+#include "pssm/Common/Memory.h"
 #include "pssm/IO/Parameters.h"
 #include "pssm/IO/VtkMesh.h"
+#include "PlyCheck.h"
 
 namespace fs = std::filesystem;
 
@@ -75,6 +78,14 @@ static TriangleMesh readOff(const std::string& path) {
   long long nv, nf;
   if (head.size() < 2 || !parseIntStrict(head[0], nv) || !parseIntStrict(head[1], nf) || nv < 0 || nf < 0)
     throw ParseError(path, counterLine, "", "bad vertex/face counts");
+  // Every vertex and face takes a line of its own: counts the file cannot hold are refused
+  // before anything is allocated for them.
+  const std::size_t left = lines.size() - k;
+  if (std::uint64_t(nv) + std::uint64_t(nf) > left)
+    throw ParseError(path, counterLine, "",
+                     "header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                         " faces but the file has only " + std::to_string(left) + " lines after it");
+  ensureMemoryFits(double(nv) * 3 * 8 + double(nf) * 3 * 4, path + " (OFF header: " + std::to_string(nv) + " vertices)");
   TriangleMesh m;
   m.V.resize(nv, 3);
   for (long long i = 0; i < nv; ++i) {
@@ -135,6 +146,7 @@ vtkSmartPointer<vtkPolyData> readVtkPolyData(const std::string& path) {
   } else if (ext == ".vtp") {
     pd = readWith<vtkXMLPolyDataReader>(path);
   } else if (ext == ".ply") {
+    detail::checkPlyFile(path);  // VTK's reader aborts on truncated or malformed bodies
     pd = readWith<vtkPLYReader>(path);
   } else if (ext == ".stl") {
     pd = readWith<vtkSTLReader>(path);
@@ -148,7 +160,8 @@ vtkSmartPointer<vtkPolyData> readVtkPolyData(const std::string& path) {
 
 TriangleMesh readMesh(const std::string& path) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw IOError(path + ": mesh file does not exist");
+  if (!fs::exists(path, ec)) throw IOError(path + ": mesh file does not exist");
+  if (!fs::is_regular_file(path, ec)) throw IOError(path + ": mesh file is not a regular file");
   const std::string ext = lowerExt(path);
   TriangleMesh m;
   if (ext == ".off") {
@@ -160,7 +173,29 @@ TriangleMesh readMesh(const std::string& path) {
   }
   if (m.numFaces() == 0) throw InvalidArgument(path + ": mesh has no triangles");
   if (!m.V.allFinite()) throw InvalidArgument(path + ": mesh has non-finite vertex coordinates");
+  ensureSomeFaceIsNotDegenerate(m, path);
   return m;
+}
+
+void ensureSomeFaceIsNotDegenerate(const TriangleMesh& m, const std::string& path) {
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const int a = m.F(f, 0), b = m.F(f, 1), c = m.F(f, 2);
+    if (a == b || b == c || a == c) continue;
+    const Eigen::Vector3d e1 = m.V.row(b) - m.V.row(a), e2 = m.V.row(c) - m.V.row(a);
+    // zero area up to rounding: the sine of the corner angle below 1e-12
+    if (e1.cross(e2).norm() > 1e-12 * e1.norm() * e2.norm()) return;
+  }
+  throw InvalidArgument(path + ": all " + std::to_string(m.numFaces()) +
+                        " faces of the mesh are degenerate (zero area or a repeated vertex)");
+}
+
+void checkMeshFile(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw IOError(path + ": mesh file does not exist");
+  if (!fs::is_regular_file(path, ec)) throw IOError(path + ": mesh file is not a regular file");
+  const std::string ext = lowerExt(path);
+  if (ext == ".ply") detail::checkPlyFile(path);
+  else if (ext == ".off") (void)readMesh(path);
 }
 
 void writeMesh(const std::string& path, const TriangleMesh& mesh) {

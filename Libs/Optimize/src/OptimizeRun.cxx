@@ -7,7 +7,9 @@
 
 #include "RunOutputs.h"
 #include "TimeModelOutputs.h"
+#include "pssm/Common/AtomicFile.h"
 #include "pssm/Common/Exceptions.h"
+#include "pssm/Common/FileNames.h"
 #include "pssm/Common/Logger.h"
 #include "pssm/Common/Progress.h"
 #include "pssm/Common/Threads.h"
@@ -155,8 +157,40 @@ void Run<D>::restore(const CheckpointData& c) {
   logRows_ = c.logRows;
 }
 
+// The files a run writes whose names are known before it starts, checked against every input
+// (and the parameter file) before any work: none may overwrite an input or be a non-regular file.
+void checkOutputs(const OptimizeSettings& s, const Parameters& params, bool initializeOnly) {
+  const fs::path dir(s.outputDir);
+  std::vector<FileRole> outputs;
+  for (const auto& in : s.inputs) {
+    const std::string stem = (dir / subjectStem(in)).string();
+    outputs.push_back({stem + "_local.particles", "local particles"});
+    outputs.push_back({stem + "_world.particles", "world particles"});
+  }
+  outputs.push_back({(dir / s.outputTransformFile).string(), "tag <output_transform_file>"});
+  outputs.push_back({(dir / "energy.csv").string(), "energy log"});
+  outputs.push_back({(dir / "checkpoint.bin").string(), "checkpoint"});
+  outputs.push_back({(dir / (initializeOnly ? "initialize_summary.json" : "optimize_summary.json")).string(), "summary"});
+  if (!s.outputPointsPrefix.empty()) {
+    const fs::path prefix = fs::path(s.outputPointsPrefix).is_absolute() ? fs::path(s.outputPointsPrefix)
+                                                                         : dir / s.outputPointsPrefix;
+    for (std::size_t d = 0; d < s.inputs.size(); ++d)
+      for (const char* ext : {".lpts", ".wpts"})
+        outputs.push_back({prefix.string() + "." + std::to_string(d) + ext, "tag <output_points_prefix>"});
+  }
+  std::vector<FileRole> inputs = params.inputFiles();
+  for (const auto& in : s.inputs) inputs.push_back({in, "input"});
+  for (const auto& in : s.pointFiles) inputs.push_back({in, "point file"});
+  if (!s.parameterFile.empty()) inputs.push_back({s.parameterFile, "parameter file"});
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InvalidArgument("output directory '" + s.outputDir + "' exists and is not a directory");
+  ensureOutputsSafe(outputs, inputs);
+}
+
 template <unsigned D>
 RunSummary Run<D>::execute() {
+  checkOutputs(s_, params_, opt_.initializeOnly);
   fs::create_directories(s_.outputDir);
   setup();
   if (opt_.resume) {

@@ -4,7 +4,11 @@
 
 namespace pssm {
 
-/// Set the number of OpenMP threads used by ParticleSSM (n <= 0: all cores).
+/// The largest thread count ParticleSSM accepts (`--threads`): OpenMP's runtime crashes when
+/// asked for tens of thousands of threads, and no machine it runs on has more cores than this.
+constexpr int kMaxThreadCount = 1024;
+
+/// Set the number of OpenMP threads used by ParticleSSM (n <= 0: all cores). Throws InvalidArgument when n > kMaxThreadCount.
 void setThreadCount(int n);
 /// Number of threads parallel regions will use.
 int threadCount();

@@ -21,6 +21,7 @@ struct GroomJob {
   std::string cohortTransformFile;           ///< all groomed->original transforms, reference binary format ("" = none)
   bool keepGoing = false;                    ///< groom the other subjects when one fails
   bool writeTransforms = true;               ///< <output base>.transform.txt per subject
+  std::string parameterFile;                 ///< the groom file: no output may overwrite it ("" = none)
 };
 
 struct SubjectResult {
@@ -62,6 +63,7 @@ public:
 
 private:
   /// Fills failures[i] (message, exit code; empty message = fine) and returns the cohort's dimension.
+  void checkOutputs(const GroomJob& job, const std::vector<std::string>& names) const;
   unsigned checkHeaders(const GroomJob& job, std::vector<std::pair<std::string, int>>& failures) const;
 
   std::vector<std::unique_ptr<Step>> steps_;

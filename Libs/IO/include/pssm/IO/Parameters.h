@@ -9,8 +9,12 @@
 // Relative paths are resolved against the directory of the parameter file and returned absolute.
 #include <map>
 #include <set>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
+
+#include "pssm/Common/AtomicFile.h"
 
 #include "pssm/IO/ParameterTable.h"
 
@@ -28,6 +32,10 @@ public:
   const ParameterTable& table() const { return *table_; }
   const std::string& file() const { return file_; }
   const std::string& baseDir() const { return baseDir_; }
+  /// Every file the parameters name as an input (tags marked input(), resolved), each with its
+  /// role "tag <key>", then the parameter file itself ("parameter file") when there is one: what
+  /// no output may overwrite (ensureOutputsSafe).
+  std::vector<FileRole> inputFiles() const;
 
   bool has(const std::string& key) const;    ///< a value exists (given or default)
   bool given(const std::string& key) const;  ///< explicitly given in the file or by set()
@@ -76,8 +84,19 @@ private:
   std::map<std::string, Value> values_;
 };
 
+/// The largest parameter file read (bytes); a larger one is refused before reading.
+constexpr std::uint64_t kMaxParameterFileBytes = 16u << 20;
+/// The most values one list tag may hold.
+constexpr std::size_t kMaxListValues = 1000000;
+
+/// The whole text of a parameter file (`what` names it in messages: "parameter file", "groom
+/// file"). Throws IOError before reading anything when the path does not exist, is not a regular
+/// file (a directory, FIFO, device such as /dev/zero) or is larger than kMaxParameterFileBytes.
+std::string readParameterFileText(const std::string& path, const std::string& what = "parameter file");
+
 /// Read and validate a parameter file. Throws ParseError listing every problem found
-/// (file and line each); warnings (tags accepted but not acted on) go to the logger.
+/// (file and line each); warnings (tags accepted but not acted on) go to the logger. The file is
+/// read with readParameterFileText.
 Parameters parseParameterFile(const std::string& path, const ParameterTable& table,
                               const ParseOptions& options = {});
 /// Same, from text; `fileName` is used in messages and its directory as baseDir.

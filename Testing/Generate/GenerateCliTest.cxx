@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cctype>
 #include <sstream>
 #include <unistd.h>
 
@@ -70,6 +70,22 @@ TEST_F(GenerateCli, DumpedParametersReadBackIdentical) {
   EXPECT_NE(slurp(d1).find("<seed>11</seed>"), std::string::npos);  // the flag overrides the file
 }
 
+// "... expect <line> [<word>] ...": the line number and the optional word of a bad file's first
+// line. (Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized in the sanitizer build.)
+static bool parseExpectComment(const std::string& text, std::string& line, std::string& word) {
+  const auto at = text.find("expect ");
+  if (at == std::string::npos) return false;
+  std::size_t i = at + 7;
+  auto isWord = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  line.clear();
+  word.clear();
+  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) line += text[i++];
+  if (line.empty()) return false;
+  if (i < text.size() && text[i] == ' ') ++i;
+  while (i < text.size() && isWord(text[i])) word += text[i++];
+  return true;
+}
+
 TEST_F(GenerateCli, EveryBadFileExitsTwoNamingFileAndLineAndWritesNothing) {
   int files = 0;
   for (const auto& entry : fs::directory_iterator(kBad)) {
@@ -77,13 +93,13 @@ TEST_F(GenerateCli, EveryBadFileExitsTwoNamingFileAndLineAndWritesNothing) {
     std::ifstream in(path);
     std::string first;
     std::getline(in, first);
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(first, m, std::regex("expect (\\d+) ?(\\w*)"))) << path;
+    std::string line, word;
+    ASSERT_TRUE(parseExpectComment(first, line, word)) << path;
     const ToolRun r = run(path + " --output-dir " + (dir_ / "out").string());
     EXPECT_EQ(r.code, 2) << path << "\n" << r.err;
-    EXPECT_NE(r.err.find(path + ":" + m[1].str() + ":"), std::string::npos) << "expected " << path << ":" << m[1] << "\n" << r.err;
-    if (!m[2].str().empty()) {
-      EXPECT_NE(r.err.find(m[2].str()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(path + ":" + line + ":"), std::string::npos) << "expected " << path << ":" << line << "\n" << r.err;
+    if (!word.empty()) {
+      EXPECT_NE(r.err.find(word), std::string::npos) << r.err;
     }
     EXPECT_FALSE(fs::exists(dir_ / "out")) << path;
     ++files;

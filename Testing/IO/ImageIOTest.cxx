@@ -174,4 +174,60 @@ TEST(ImageIO, NonFiniteVoxelRejected) {
   }
 }
 
+// Issue 15: gzip data whose CRC or length does not match was read as valid voxels.
+template <unsigned D>
+void expectCorruptionRefused(const std::string& ext) {
+  TempDir dir;
+  const std::string f = dir.file("img" + ext);
+  // large enough (values that compress poorly) that ITK's readers stop before the gzip trailer
+  auto img = FloatImage<D>::New();
+  typename FloatImage<D>::SizeType size;
+  size.Fill(48);
+  img->SetRegions(size);
+  img->Allocate();
+  std::uint32_t state = 12345;
+  itk::ImageRegionIterator<FloatImage<D>> it(img, img->GetLargestPossibleRegion());
+  for (; !it.IsAtEnd(); ++it) {
+    state = state * 1664525u + 1013904223u;
+    it.Set(float(state >> 8) / float(1 << 24));
+  }
+  writeImage<D>(f, img);
+  std::string bytes = test::readAll(f);
+  // the gzip trailer (CRC-32, then the length) is the file's last 8 bytes: flip one CRC bit
+  bytes[bytes.size() - 8] = char(bytes[bytes.size() - 8] ^ 0x01);
+  dir.write("img" + ext, bytes);
+  try {
+    readImage<D>(f);
+    ADD_FAILURE() << ext << ": a corrupted CRC was read";
+  } catch (const IOError& e) {
+    EXPECT_NE(std::string(e.what()).find(f + ": corrupted gzip data (incorrect data check)"), std::string::npos) << e.what();
+  }
+  // cut off the trailer: truncated
+  dir.write("img" + ext, bytes.substr(0, bytes.size() - 8));
+  try {
+    readImage<D>(f);
+    ADD_FAILURE() << ext << ": a truncated stream was read";
+  } catch (const IOError& e) {
+    EXPECT_NE(std::string(e.what()).find(f + ": corrupted gzip data (truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ImageIO, GzipCorruptedNrrdIsRefused) { expectCorruptionRefused<3>(".nrrd"); }
+TEST(ImageIO, GzipCorruptedNiftiIsRefused) { expectCorruptionRefused<3>(".nii.gz"); }
+
+TEST(ImageIO, HeaderAskingForMoreMemoryThanAvailableIsRefusedBeforeReading) {
+  TempDir dir;
+  // a NRRD header declaring 100000^3 floats, with no data
+  const std::string f = dir.write("big.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 100000 100000 100000\n"
+                                              "encoding: raw\nendian: little\n\n");
+  try {
+    readImage<3>(f);
+    ADD_FAILURE() << "read";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find(f + " (image header: 100000x100000x100000 voxels): needs about 7.1 PB of memory but"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace pssm

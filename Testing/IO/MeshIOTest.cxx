@@ -152,4 +152,79 @@ TEST(MeshIO, ErrorsNameTheFile) {
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"garbage.vtk", "m.xyz", "points.off"}));
 }
 
+// Issue 15: VTK's PLY reader aborted the process on these; now each is a ParseError or IOError
+// naming the file (and the line, for ASCII), from readMesh and from checkMeshFile (--validate).
+namespace {
+const std::string kPlyHeader = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                               "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+
+void expectMeshRefused(const std::string& path, const std::string& fragment) {
+  for (int pass = 0; pass < 2; ++pass) {
+    try {
+      if (pass == 0) readMesh(path);
+      else checkMeshFile(path);
+      ADD_FAILURE() << path << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  }
+}
+}  // namespace
+
+TEST(MeshIO, MalformedAsciiPlyNamesFileAndLine) {
+  TempDir dir;
+  struct Case {
+    const char* body;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"0 0 0\n1 0 nan-ish\n0 1 0\n3 0 1 2\n", ":11: element 'vertex' property 'z': 'nan-ish' is not a finite number"},
+      {"0.0 0.0 0.0\n1.0 0.0 0.0\n0.0 1.0 0.0\n",
+       ":12: truncated PLY file: element 'face' 0 of 1 (declared on line 7) is missing"},
+      {"0 0 0 5\n1 0 0\n0 1 0\n3 0 1 2\n", ":10: element 'vertex' has 4 values, expected 3"},
+      {"0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n", ":13: element 'face': vertex index 9 out of range (the file has 3 vertices)"},
+  };
+  for (const auto& c : cases) {
+    const std::string f = dir.write("a.ply", kPlyHeader + c.body);
+    expectMeshRefused(f, f + c.message);
+  }
+}
+
+TEST(MeshIO, BinaryPlyTruncatedInTheFaces) {
+  TempDir dir;
+  std::string body(36, '\0');  // three vertices at the origin
+  body += std::string("\3\0\0\0\0\1\0", 7);  // a face of 3 indices, cut in its second
+  std::string header = kPlyHeader;
+  header.replace(header.find("ascii"), 5, "binary_little_endian");
+  const std::string f = dir.write("b.ply", header + body);
+  expectMeshRefused(f, f + ": truncated PLY file: element 'face' 0 of 1 (declared on line 7) ends past the end of the file");
+}
+
+TEST(MeshIO, WrittenBinaryPlyPassesTheCheckAndReadsBack) {
+  TempDir dir;
+  TriangleMesh m;
+  m.V.resize(4, 3);
+  m.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  m.F.resize(2, 3);
+  m.F << 0, 1, 2, 0, 1, 3;
+  writeMesh(dir.file("m.ply"), m);
+  EXPECT_NO_THROW(checkMeshFile(dir.file("m.ply")));
+  EXPECT_EQ(readMesh(dir.file("m.ply")).numFaces(), 2);
+}
+
+TEST(MeshIO, OffCountsBeyondTheFileAreRefusedBeforeAllocating) {
+  TempDir dir;
+  const std::string f = dir.write("h.off", "OFF\n2000000000 1 0\n0 0 0\n");
+  expectMeshRefused(f, f + ":3: unexpected end of file, expected a vertex");
+}
+
+TEST(MeshIO, MeshWhoseFacesAreAllDegenerateIsRefused) {
+  TempDir dir;
+  const std::string f = dir.write("d.off", "OFF\n3 2 0\n0 0 0\n1 1 1\n2 2 2\n3 0 1 2\n3 0 0 1\n");
+  expectMeshRefused(f, f + ": all 2 faces of the mesh are degenerate (zero area or a repeated vertex)");
+  // one good face is enough
+  const std::string g = dir.write("g.off", "OFF\n4 2 0\n0 0 0\n1 1 1\n2 2 2\n0 1 0\n3 0 1 2\n3 0 1 3\n");
+  EXPECT_EQ(readMesh(g).numFaces(), 2);
+}
+
 }  // namespace pssm

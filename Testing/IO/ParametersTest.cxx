@@ -1,5 +1,7 @@
 // Parameter tables and the strict XML reader: every error class names file and line, all
 // problems of a file are reported together, and resolved parameters read back identical.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <clocale>
 #include <cmath>
@@ -500,6 +502,67 @@ TEST(Parameters, DumpOfDefaultsReadsBack) {
   p.set("number_of_particles", "5");
   Parameters q = parseParameterText(p.toXml(), "/x/d.xml", demoTable(), noFiles());
   EXPECT_EQ(typedValues(p), typedValues(q));
+}
+
+// ---- issue 15: unbounded reads, limits ---------------------------------------------------------
+
+std::string readFails(const std::string& path) {
+  try {
+    parseParameterFile(path, demoTable());
+  } catch (const IOError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << path << " was read";
+  return "";
+}
+
+TEST(Parameters, FilesThatAreNotRegularAreRefusedBeforeReading) {
+  TempDir dir;
+  EXPECT_EQ(readFails("/dev/zero"), "/dev/zero: parameter file is not a regular file (a device)");
+  EXPECT_EQ(readFails("/dev/urandom"), "/dev/urandom: parameter file is not a regular file (a device)");
+  ASSERT_EQ(::mkfifo(dir.file("p.xml").c_str(), 0600), 0);  // reading it would block forever
+  EXPECT_EQ(readFails(dir.file("p.xml")), dir.file("p.xml") + ": parameter file is not a regular file (a FIFO)");
+  std::filesystem::create_directories(dir.file("d.xml"));
+  EXPECT_EQ(readFails(dir.file("d.xml")), dir.file("d.xml") + ": is a directory, not a parameter file");
+}
+
+TEST(Parameters, FileAboveTheSizeLimitIsRefused) {
+  TempDir dir;
+  const std::string f = dir.file("big.xml");
+  std::filesystem::resize_file(dir.write("big.xml", ""), kMaxParameterFileBytes + 1);  // sparse
+  EXPECT_EQ(readFails(f), f + ": parameter file is " + std::to_string(kMaxParameterFileBytes + 1) +
+                              " bytes, more than the limit of " + std::to_string(kMaxParameterFileBytes) + " bytes");
+  std::filesystem::resize_file(f, 0);
+  dir.write("big.xml", "<number_of_particles>4</number_of_particles>\n");
+  EXPECT_EQ(parseParameterFile(f, demoTable()).getIntList("number_of_particles"), std::vector<int>{4});
+}
+
+TEST(Parameters, ListAboveTheLimitIsRefused) {
+  std::string list;
+  list.reserve(2 * (kMaxListValues + 1));
+  for (std::size_t i = 0; i <= kMaxListValues; ++i) list += "1 ";
+  ParseError e = parseFails("<number_of_particles>4</number_of_particles>\n<attribute_scales>" + list + "</attribute_scales>\n");
+  EXPECT_EQ(e.issues().front().format(), "/cfg/bad.xml:2: tag <attribute_scales> lists " +
+                                             std::to_string(kMaxListValues + 1) + " values, more than the limit of " +
+                                             std::to_string(kMaxListValues));
+}
+
+TEST(Parameters, AttributeOnTheRootElementIsRefused) {
+  ParseError e = parseFails("<optimize version=\"2\">\n<number_of_particles>4</number_of_particles>\n</optimize>\n");
+  EXPECT_EQ(e.issues().front().format(),
+            "/cfg/bad.xml:1: root element <optimize> has attribute 'version'; parameter files take no attributes");
+}
+
+TEST(Parameters, InputFilesListsInputTagsAndTheFile) {
+  TempDir dir;
+  dir.write("a.nrrd", "");
+  const std::string p = dir.write("p.xml", "<number_of_particles>4</number_of_particles>\n<inputs>a.nrrd</inputs>\n");
+  const auto files = parseParameterFile(p, demoTable()).inputFiles();
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].path, dir.file("a.nrrd"));
+  EXPECT_EQ(files[0].role, "tag <inputs>");
+  EXPECT_EQ(files[1].path, p);
+  EXPECT_EQ(files[1].role, "parameter file");
 }
 
 }  // namespace pssm

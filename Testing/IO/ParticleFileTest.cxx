@@ -218,4 +218,38 @@ TEST(TransformFile, TextRoundTripAndLayout) {
   }
 }
 
+// Issue 15: an all-zero transform gave all-zero world particles; a huge declared count was allocated.
+TEST(TransformFile, SingularTransformsAreRefusedNamingTheFile) {
+  TempDir dir;
+  writeTransformFile(dir.file("z.transform"), {Matrix4::Identity(), Matrix4::Zero()});
+  try {
+    readTransformFile(dir.file("z.transform"));
+    ADD_FAILURE();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.file("z.transform") + ": transform 1 has an all-zero 3x3 part (it would map every "
+                                                                "point to one point)");
+  }
+  const std::string t = dir.write("z.txt", "0 0 0 0\n0 0 0 0\n0 0 0 0\n0 0 0 1\n");
+  EXPECT_THROW(readTransformText(t), ParseError);
+  Matrix4 scaled = Matrix4::Identity() * 1e-3;  // small but regular
+  scaled(3, 3) = 1;
+  writeTransformText(dir.file("s.txt"), scaled);
+  EXPECT_EQ(readTransformText(dir.file("s.txt")), scaled);
+}
+
+TEST(TransformFile, DeclaredCountBeyondTheFileIsRefusedBeforeAllocating) {
+  TempDir dir;
+  const std::int32_t n = 9999999;
+  dir.write("big.transform", std::string(reinterpret_cast<const char*>(&n), 4));
+  try {
+    readTransformFile(dir.file("big.transform"));
+    ADD_FAILURE();
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("transform file is truncated: it declares 9999999 transforms (1279999876 bytes) "
+                                         "but has 4 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace pssm

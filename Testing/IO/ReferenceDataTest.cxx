@@ -143,4 +143,11 @@ TEST_F(ReferenceData, ReferenceSegmentationGeometry) {
   EXPECT_DOUBLE_EQ(torus->GetOrigin()[0], -64.0);
 }
 
+// Issue 15: the PLY check run before VTK's reader accepts the reference system's real files.
+TEST_F(ReferenceData, PlyFilesPassTheStructuralCheck) {
+  for (const char* f : {"shapeworks/hemisphere/hemisphere00.ply", "shapeworks/meshes/femur.ply", "shapeworks/la/la1.ply",
+                        "shapeworks/meshes/m04_L_femur.ply"})
+    EXPECT_NO_THROW(checkMeshFile(kData + "/" + f)) << f;
+}
+
 }  // namespace pssm

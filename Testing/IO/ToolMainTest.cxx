@@ -174,4 +174,38 @@ TEST(ToolMain, ParamDocsWritesTheTableReference) {
   EXPECT_EQ(test::readAll(dir.file("docs/tooltest.md")), toolTable().markdown());
 }
 
+// Issue 15: --threads 100000 segfaulted inside OpenMP's runtime.
+TEST(ToolMain, ThreadsAboveTheLimitAreAUsageError) {
+  TempDir dir;
+  Result r = runTool(dir, {"--threads", "100000"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(r.bodyRan);
+  EXPECT_NE(r.err.find("pssm-test: error: --threads: Value 100000 not in range 0 to " + std::to_string(kMaxThreadCount)),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(runTool(dir, {"--threads", std::to_string(kMaxThreadCount + 1)}).code, 2);
+  int seen = 0;
+  EXPECT_EQ(runTool(dir, {"--threads", "64"}, [&] { seen = threadCount(); }).code, 0);
+  EXPECT_EQ(seen, 64);
+  setThreadCount(0);
+}
+
+// Issue 15: --dump-params onto the parameter file or an input replaced it.
+TEST(ToolMain, DumpParamsNeverOverwritesTheParameterFileOrAnInput) {
+  TempDir dir;
+  dir.write("a.nrrd", "image");
+  const std::string xml = "<iterations>3</iterations>\n<inputs>a.nrrd</inputs>\n";
+  const std::string p = dir.write("p.xml", xml);
+  Result self = runTool(dir, {p, "--dump-params", p});
+  EXPECT_EQ(self.code, 2);
+  EXPECT_EQ(self.err, "pssm-test: error: output --dump-params '" + p + "' would overwrite input parameter file '" + p + "'\n");
+  Result input = runTool(dir, {p, "--dump-params", dir.file("a.nrrd")});
+  EXPECT_EQ(input.code, 2);
+  EXPECT_EQ(input.err, "pssm-test: error: output --dump-params '" + dir.file("a.nrrd") + "' would overwrite input tag <inputs> '" +
+                           dir.file("a.nrrd") + "'\n");
+  EXPECT_EQ(test::readAll(p), xml);
+  EXPECT_EQ(test::readAll(dir.file("a.nrrd")), "image");
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.nrrd", "p.xml", "stderr.txt", "stdout.txt"}));
+}
+
 }  // namespace pssm

@@ -54,7 +54,7 @@ void addGeneral(ParameterTable& t) {
 }
 
 void addFamilies(ParameterTable& t) {
-  t.add("sphere_radii", PT::DoubleList, "8 10 12 14 16", "sphere: one sphere per radius (mm).").range(1e-6, kInf);
+  t.add("sphere_radii", PT::DoubleList, "8 10 12 14 16", "sphere: one sphere per radius (mm); at most 100000 radii (the limit of <count>).").range(1e-6, kInf);
   t.add("ellipsoid_radius_min", PT::DoubleList, "10 8 6",
         "ellipsoid: lower bounds of the three radii (x y z), each radius ~ U(min, max) independently; 3 values, "
         "or 3 per group.")

@@ -5,6 +5,8 @@
 
 #include "Steps.h"
 #include "pssm/Common/Exceptions.h"
+#include "pssm/Common/Memory.h"
+#include "pssm/IO/Parameters.h"
 #include "pssm/Image/Geometry.h"
 #include "pssm/Image/LevelSet.h"
 
@@ -57,6 +59,15 @@ public:
     const ImageGrid<D> in = gridOf<D>(image.GetPointer());
     const ImageGrid<D> out = isotropicCoveringGrid<D>(in, sp);
     if (out == in) return;
+    // the resampled level set and the image it becomes (floats), before ITK allocates them
+    double voxels = 1;
+    std::string dims;
+    for (unsigned d = 0; d < D; ++d) {
+      voxels *= double(out.size[d]);
+      dims += (d ? "x" : "") + std::to_string(out.size[d]);
+    }
+    ensureMemoryFits(voxels * 2 * sizeof(float),
+                     "step <resample>: spacing " + formatDouble(sp) + " gives a grid of " + dims + " voxels");
     if (s.kind == ImageKind::Binary)
       image = resampleBinary<D>(image.GetPointer(), out, iterations_, rms_);
     else

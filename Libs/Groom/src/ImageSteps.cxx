@@ -3,6 +3,7 @@
 
 #include "Steps.h"
 #include "pssm/Common/Exceptions.h"
+#include "pssm/Common/Memory.h"
 #include "pssm/Image/Binary.h"
 #include "pssm/Image/Geometry.h"
 #include "pssm/Image/LevelSet.h"
@@ -157,6 +158,16 @@ public:
   template <unsigned D>
   void applyIn(SubjectState& s) const {
     if (voxels_ == 0) return;
+    // the padded image (floats), before ITK allocates it
+    const auto size = s.imageOf<D>()->GetLargestPossibleRegion().GetSize();
+    double voxels = 1;
+    std::string dims;
+    for (unsigned d = 0; d < D; ++d) {
+      voxels *= double(size[d]) + 2.0 * voxels_;
+      dims += (d ? "x" : "") + std::to_string(size[d] + 2 * voxels_);
+    }
+    ensureMemoryFits(voxels * sizeof(float),
+                     "step <pad>: voxels " + std::to_string(voxels_) + " gives an image of " + dims + " voxels");
     s.imageOf<D>() = padImage<D>(s.imageOf<D>().GetPointer(), voxels_, s.kind != ImageKind::Binary);
   }
 

@@ -340,8 +340,16 @@ void Parameters::validate(std::vector<ParseIssue>& issues, const ParseOptions& o
       else if (!getString(s.key).empty()) files.push_back(getPath(s.key));
       for (const auto& f : files) {
         std::error_code ec;
-        if (!fs::is_regular_file(f, ec))
+        const fs::file_status st = fs::status(f, ec);
+        if (!fs::exists(st))
           issues.push_back(issue(s.key, "tag <" + s.key + ">: input file '" + f + "' does not exist"));
+        else if (!fs::is_regular_file(st))
+          issues.push_back(issue(s.key, "tag <" + s.key + ">: input file '" + f + "' is not a regular file (" +
+                                            (fs::is_directory(st) ? "a directory"
+                                             : fs::is_fifo(st)    ? "a FIFO"
+                                             : fs::is_character_file(st) || fs::is_block_file(st) ? "a device"
+                                                                                                  : "a special file") +
+                                            ")"));
         else if (!std::ifstream(f).good())
           issues.push_back(issue(s.key, "tag <" + s.key + ">: input file '" + f + "' is not readable"));
       }

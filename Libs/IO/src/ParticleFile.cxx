@@ -1,7 +1,5 @@
 #include "pssm/IO/ParticleFile.h"
 
-#include <Eigen/LU>
-
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -93,15 +91,12 @@ std::vector<PointMatrix> readParticleSet(const std::vector<std::string>& paths, 
   return out;
 }
 
-// A transform that maps every point to a plane, a line or a point (an all-zero matrix, say)
-// cannot be a groomed -> original or Procrustes transform: refused, as are non-finite entries.
+// A transform whose linear part is all zero maps every point to one point (an all-zero file
+// gave all-zero world particles): refused, as are non-finite entries.
 static void checkTransform(const Matrix4& T, const std::string& path, int line, const std::string& which) {
   if (!T.allFinite()) throw ParseError(path, line, "", which + " has non-finite entries");
-  const double det = T.topLeftCorner<3, 3>().determinant();
-  const double scale = T.topLeftCorner<3, 3>().cwiseAbs().maxCoeff();
-  if (!(std::fabs(det) > 1e-12 * scale * scale * scale))
-    throw ParseError(path, line, "", which + " is singular (the determinant of its 3x3 part is " + formatDouble(det) +
-                                         "; an all-zero transform?)");
+  if (T.topLeftCorner<3, 3>().isZero(0))
+    throw ParseError(path, line, "", which + " has an all-zero 3x3 part (it would map every point to one point)");
 }
 
 std::vector<Matrix4> readTransformFile(const std::string& path) {

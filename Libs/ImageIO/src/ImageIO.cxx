@@ -141,7 +141,9 @@ template <unsigned D>
 static void writeDetached(const std::string& path, const FloatImage<D>* image, bool compress) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  const fs::path dir = fs::path(temporarySibling(path) + ".d");
+  const std::string sibling = temporarySibling(path);
+  forgetTemporary(sibling);  // only its name is used: the folder below is removed by this function
+  const fs::path dir = fs::path(sibling + ".d");
   std::error_code ec;
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ec);
   if (!fs::create_directory(dir, ec)) throw IOError(path + ": cannot create temporary folder " + dir.string());

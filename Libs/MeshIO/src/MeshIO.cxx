@@ -31,7 +31,6 @@
 
 #include "pssm/Common/AtomicFile.h"
 #include "pssm/Common/Exceptions.h"
-#include "pssm/Common/Memory.h"
 #include "pssm/IO/Parameters.h"
 #include "pssm/IO/VtkMesh.h"
 #include "PlyCheck.h"
@@ -78,16 +77,11 @@ static TriangleMesh readOff(const std::string& path) {
   long long nv, nf;
   if (head.size() < 2 || !parseIntStrict(head[0], nv) || !parseIntStrict(head[1], nf) || nv < 0 || nf < 0)
     throw ParseError(path, counterLine, "", "bad vertex/face counts");
-  // Every vertex and face takes a line of its own: counts the file cannot hold are refused
-  // before anything is allocated for them.
-  const std::size_t left = lines.size() - k;
-  if (std::uint64_t(nv) + std::uint64_t(nf) > left)
-    throw ParseError(path, counterLine, "",
-                     "header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-                         " faces but the file has only " + std::to_string(left) + " lines after it");
-  ensureMemoryFits(double(nv) * 3 * 8 + double(nf) * 3 * 4, path + " (OFF header: " + std::to_string(nv) + " vertices)");
+  // Every vertex takes a line of its own: never allocate for more vertices than the file has
+  // lines left (a header declaring 2e9 ends in "unexpected end of file" at the last line).
+  const long long left = static_cast<long long>(lines.size() - k);
   TriangleMesh m;
-  m.V.resize(nv, 3);
+  m.V.resize(std::min(nv, left), 3);
   for (long long i = 0; i < nv; ++i) {
     auto [ln, t] = next("a vertex");
     if (t.size() < 3) throw ParseError(path, ln, "", "vertex needs 3 coordinates");

@@ -1,0 +1,6 @@
+# A binary PLY whose body ends early aborted pssm-geodesics inside VTK's PLY reader.
+expect="t.ply:9: PLY header declares 3 vertex, 1 face (at least 37 bytes) but the file holds only 10 bytes after the header"
+setup() {
+  printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0123456789' > t.ply
+}
+run_case() { "$BIN/pssm-geodesics" distance --mesh t.ply --source-vertices 0 --csv out.csv; }

@@ -80,7 +80,8 @@ endforeach()
 function(consume example exe expect needed_forbidden loaded_forbidden)
   set(build ${WORK_DIR}/build-${example})
   run("configuring Examples/${example}" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/Examples/${example} -B ${build}
-      -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix})
+      -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix}
+      "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}")
   run("building Examples/${example}" ${CMAKE_COMMAND} --build ${build})
   file(MAKE_DIRECTORY ${WORK_DIR}/run/${example})
   run("running Examples/${example}" ${build}/${exe} ${WORK_DIR}/run/${example})

@@ -167,6 +167,11 @@ TriangleMesh readMesh(const std::string& path) {
   }
   if (m.numFaces() == 0) throw InvalidArgument(path + ": mesh has no triangles");
   if (!m.V.allFinite()) throw InvalidArgument(path + ": mesh has non-finite vertex coordinates");
+  // squared distances between such vertices overflow to inf (vertices at +-1e308 were merged)
+  constexpr double kMaxCoordinate = 1e150;
+  if (m.V.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    throw InvalidArgument(path + ": vertex coordinate " + formatDouble(m.V.cwiseAbs().maxCoeff()) +
+                          " is beyond +-1e150 (squared distances between vertices would overflow)");
   ensureSomeFaceIsNotDegenerate(m, path);
   return m;
 }

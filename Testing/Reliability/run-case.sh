@@ -19,6 +19,12 @@ expect=""
 W=$work/files  # where the case runs: its expected messages may name absolute paths
 # helpers for the cases: anchor-ellipsoid distance transforms as e<i>.nrrd, a native groom file
 copy_dts() { for i in "$@"; do cp "$DATA/anchor-ellipsoids/dt/ellipsoid_0${i}_DT.nrrd" "e$i.nrrd" || return 1; done; }
+# two binary segmentations (spheres of radius 4 and 5 from pssm-generate) as e0.nrrd, e1.nrrd
+make_segmentations() {
+  printf '<family>sphere</family>\n<sphere_radii>4 5</sphere_radii>\n' > "$work/spheres.xml" &&
+    "$BIN/pssm-generate" "$work/spheres.xml" --output-dir "$work/spheres" -q &&
+    mv "$work/spheres/sphere_000.nrrd" e0.nrrd && mv "$work/spheres/sphere_001.nrrd" e1.nrrd
+}
 groom_file() {
   printf '<groom>\n<inputs>e0.nrrd e1.nrrd</inputs>\n<output_dir>out</output_dir>\n%s\n<steps>\n%s\n</steps>\n</groom>\n' \
     "${1:-}" "${2:-<distance/>}" > g.xml

@@ -1,4 +1,4 @@
 # groom's --report naming an input image replaced it.
 expect="output report 'e0.nrrd' would overwrite input image '$W/e0.nrrd'"
-setup() { copy_dts 0 1 && groom_file; }
+setup() { make_segmentations && groom_file; }
 run_case() { "$BIN/pssm-groom" g.xml --report e0.nrrd; }

@@ -1,4 +1,4 @@
 # A subject's transform path that is a directory: groom wrote every output, then failed.
 expect="output transform of subject e1 '$W/out/e1_DT.transform.txt' exists and is not a regular file (a directory)"
-setup() { copy_dts 0 1 && mkdir -p out/e1_DT.transform.txt && groom_file; }
+setup() { make_segmentations && mkdir -p out/e1_DT.transform.txt && groom_file; }
 run_case() { "$BIN/pssm-groom" g.xml; }

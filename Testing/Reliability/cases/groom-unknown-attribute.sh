@@ -1,4 +1,4 @@
 # An attribute on a step (or any element of a groom file) was ignored.
 expect="g.xml:6: step <distance>: <distance> has attribute 'isovalue'; groom file elements take no attributes"
-setup() { copy_dts 0 1 && groom_file "" '<distance isovalue="0.5"/>'; }
+setup() { make_segmentations && groom_file "" '<distance isovalue="0.5"/>'; }
 run_case() { "$BIN/pssm-groom" g.xml; }

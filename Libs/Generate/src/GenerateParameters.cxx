@@ -54,7 +54,7 @@ void addGeneral(ParameterTable& t) {
 }
 
 void addFamilies(ParameterTable& t) {
-  t.add("sphere_radii", PT::DoubleList, "8 10 12 14 16", "sphere: one sphere per radius (mm).").range(1e-6, kInf);
+  t.add("sphere_radii", PT::DoubleList, "8 10 12 14 16", "sphere: one sphere per radius (mm); at most 100000 radii (the limit of <count>).").range(1e-6, kInf);
   t.add("ellipsoid_radius_min", PT::DoubleList, "10 8 6",
         "ellipsoid: lower bounds of the three radii (x y z), each radius ~ U(min, max) independently; 3 values, "
         "or 3 per group.")
@@ -302,6 +302,12 @@ void checkFamily(const Parameters& p, Family f, Issues& out) {
     case Family::Sphere: {
       const size_t n = p.getDoubleList("sphere_radii").size();
       if (n == 0) out.push_back(p.issue("sphere_radii", "tag <sphere_radii> needs at least one radius"));
+      // one sphere per radius: the radii count is the shape count, with <count>'s limit
+      const ParamSpec* countSpec = p.table().find("count");
+      if (countSpec && double(n) > countSpec->maxValue)
+        out.push_back(p.issue("sphere_radii", "tag <sphere_radii> lists " + std::to_string(n) +
+                                                  " radii, more than the limit of " +
+                                                  formatDouble(countSpec->maxValue) + " shapes (<count>)"));
       if (p.given("count") && static_cast<size_t>(count) != n)
         out.push_back(p.issue("count", "tag <count> is " + std::to_string(count) + " but <sphere_radii> has " +
                                            std::to_string(n) + " radii"));

@@ -18,6 +18,8 @@
 
 #include "pssm/Common/AtomicFile.h"
 #include "pssm/Common/Exceptions.h"
+#include "pssm/Common/Memory.h"
+#include "CompressedData.h"
 
 namespace pssm {
 
@@ -82,6 +84,16 @@ typename FloatImage<D>::Pointer readImage(const std::string& path) {
   if (io->GetNumberOfComponents() != 1)
     throw IOError(path + ": image has " + std::to_string(io->GetNumberOfComponents()) +
                   " components per voxel; a scalar image is expected");
+  // Declared sizes against memory, before ITK allocates the file's buffer and the float image.
+  double voxels = 1;
+  std::string dims;
+  for (unsigned d = 0; d < dim; ++d) {
+    voxels *= double(io->GetDimensions(d));
+    dims += (d ? "x" : "") + std::to_string(io->GetDimensions(d));
+  }
+  const double componentBytes = double(io->GetComponentSize());
+  ensureMemoryFits(voxels * (sizeof(float) + componentBytes), path + " (image header: " + dims + " voxels)");
+  detail::checkCompressedImageData(path, std::uint64_t(voxels * componentBytes));
   using Reader = itk::ImageFileReader<FloatImage<D>>;
   auto reader = Reader::New();
   reader->SetFileName(path);
@@ -129,7 +141,9 @@ template <unsigned D>
 static void writeDetached(const std::string& path, const FloatImage<D>* image, bool compress) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  const fs::path dir = fs::path(temporarySibling(path) + ".d");
+  const std::string sibling = temporarySibling(path);
+  forgetTemporary(sibling);  // only its name is used: the folder below is removed by this function
+  const fs::path dir = fs::path(sibling + ".d");
   std::error_code ec;
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ec);
   if (!fs::create_directory(dir, ec)) throw IOError(path + ": cannot create temporary folder " + dir.string());

@@ -1,5 +1,6 @@
 #include "pssm/IO/MeshIO.h"
 
+#include <Eigen/Geometry>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
@@ -32,6 +33,7 @@
 #include "pssm/Common/Exceptions.h"
 #include "pssm/IO/Parameters.h"
 #include "pssm/IO/VtkMesh.h"
+#include "PlyCheck.h"
 
 namespace fs = std::filesystem;
 
@@ -75,8 +77,11 @@ static TriangleMesh readOff(const std::string& path) {
   long long nv, nf;
   if (head.size() < 2 || !parseIntStrict(head[0], nv) || !parseIntStrict(head[1], nf) || nv < 0 || nf < 0)
     throw ParseError(path, counterLine, "", "bad vertex/face counts");
+  // Every vertex takes a line of its own: never allocate for more vertices than the file has
+  // lines left (a header declaring 2e9 ends in "unexpected end of file" at the last line).
+  const long long left = static_cast<long long>(lines.size() - k);
   TriangleMesh m;
-  m.V.resize(nv, 3);
+  m.V.resize(std::min(nv, left), 3);
   for (long long i = 0; i < nv; ++i) {
     auto [ln, t] = next("a vertex");
     if (t.size() < 3) throw ParseError(path, ln, "", "vertex needs 3 coordinates");
@@ -135,6 +140,7 @@ vtkSmartPointer<vtkPolyData> readVtkPolyData(const std::string& path) {
   } else if (ext == ".vtp") {
     pd = readWith<vtkXMLPolyDataReader>(path);
   } else if (ext == ".ply") {
+    detail::checkPlyFile(path);  // VTK's reader aborts on truncated or malformed bodies
     pd = readWith<vtkPLYReader>(path);
   } else if (ext == ".stl") {
     pd = readWith<vtkSTLReader>(path);
@@ -148,7 +154,8 @@ vtkSmartPointer<vtkPolyData> readVtkPolyData(const std::string& path) {
 
 TriangleMesh readMesh(const std::string& path) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw IOError(path + ": mesh file does not exist");
+  if (!fs::exists(path, ec)) throw IOError(path + ": mesh file does not exist");
+  if (!fs::is_regular_file(path, ec)) throw IOError(path + ": mesh file is not a regular file");
   const std::string ext = lowerExt(path);
   TriangleMesh m;
   if (ext == ".off") {
@@ -160,7 +167,34 @@ TriangleMesh readMesh(const std::string& path) {
   }
   if (m.numFaces() == 0) throw InvalidArgument(path + ": mesh has no triangles");
   if (!m.V.allFinite()) throw InvalidArgument(path + ": mesh has non-finite vertex coordinates");
+  // squared distances between such vertices overflow to inf (vertices at +-1e308 were merged)
+  constexpr double kMaxCoordinate = 1e150;
+  if (m.V.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    throw InvalidArgument(path + ": vertex coordinate " + formatDouble(m.V.cwiseAbs().maxCoeff()) +
+                          " is beyond +-1e150 (squared distances between vertices would overflow)");
+  ensureSomeFaceIsNotDegenerate(m, path);
   return m;
+}
+
+void ensureSomeFaceIsNotDegenerate(const TriangleMesh& m, const std::string& path) {
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const int a = m.F(f, 0), b = m.F(f, 1), c = m.F(f, 2);
+    if (a == b || b == c || a == c) continue;
+    const Eigen::Vector3d e1 = m.V.row(b) - m.V.row(a), e2 = m.V.row(c) - m.V.row(a);
+    // zero area up to rounding: the sine of the corner angle below 1e-12
+    if (e1.cross(e2).norm() > 1e-12 * e1.norm() * e2.norm()) return;
+  }
+  throw InvalidArgument(path + ": all " + std::to_string(m.numFaces()) +
+                        " faces of the mesh are degenerate (zero area or a repeated vertex)");
+}
+
+void checkMeshFile(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw IOError(path + ": mesh file does not exist");
+  if (!fs::is_regular_file(path, ec)) throw IOError(path + ": mesh file is not a regular file");
+  const std::string ext = lowerExt(path);
+  if (ext == ".ply") detail::checkPlyFile(path);
+  else if (ext == ".off") (void)readMesh(path);
 }
 
 void writeMesh(const std::string& path, const TriangleMesh& mesh) {

@@ -7,7 +7,7 @@
 # time and memory; pssm-analyze's report has the mean shape and the modes.
 # Usage: Examples/experiments/nonregular/coffee-beans.sh [OUT] [RUNS]
 #   RUNS: space-separated subset of "image_positions image_geodesic_normals mesh_positions
-#   mesh_geodesic_normals" (default: all four).
+#   mesh_geodesic_normals" (default: all four), and image_geodesic / image_normals (one term each).
 # Environment: PSSM_BIN, PSSM_THREADS, PSSM_PARTICLES (1024), PSSM_SPLIT_ITERATIONS (200),
 # PSSM_OPT_ITERATIONS (600), PSSM_COUNT (10).
 set -euo pipefail
@@ -92,6 +92,8 @@ for r in $RUNS; do
   case "$r" in
     image_positions) run "$r" image "" ;;
     image_geodesic_normals) run "$r" image "<geodesics_enabled>1</geodesics_enabled><normal_entropy>1</normal_entropy>" ;;
+    image_geodesic) run "$r" image "<geodesics_enabled>1</geodesics_enabled>" ;;
+    image_normals) run "$r" image "<normal_entropy>1</normal_entropy>" ;;
     mesh_positions) run "$r" mesh "" ;;
     mesh_geodesic_normals) run "$r" mesh "<geodesics_enabled>1</geodesics_enabled><normal_entropy>1</normal_entropy>" ;;
     *) echo "unknown run $r" >&2; exit 2 ;;

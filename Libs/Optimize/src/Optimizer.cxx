@@ -377,6 +377,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
           nb.position = system_.localPosition(dom, f.index);
           if (xKey >= 0) {  // refine the Euclidean candidates by the intrinsic distance
             nb.key = keys[std::size_t(f.index)];
+            if (domain.distanceSource(x, xKey, nb.position, nb.key, nb.source, nb.sourceNormal)) nb.sourceKey = xKey;
             nb.offset = entropy.offset(x, xKey, nb);
             nb.hasOffset = true;
             if (!(nb.offset.squaredNorm() < radius * radius)) continue;
@@ -473,7 +474,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
             continue;
           }
           const Point delta = res.position - x;
-          const double e1 = entropy.energy(res.position, nbs, sigma, xKey >= 0 ? domain.locateKey(res.position) : -1) +
+          const double e1 = entropy.energy(res.position, nbs, sigma, xKey >= 0 ? domain.locateKey(res.position, xKey) : -1) +
                             phase.weight * (gc.dot(delta) + 0.5 * delta.dot(hc * delta));
           if (e1 - ev.energy <= options_.armijo * g0.dot(delta) && delta.squaredNorm() > 0) {
             accepted = res.position;
@@ -498,7 +499,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
           break;
         }
         const Point delta = res.position - x;
-        const double e1 = entropy.energy(res.position, nbs, sigma, xKey >= 0 ? domain.locateKey(res.position) : -1) +
+        const double e1 = entropy.energy(res.position, nbs, sigma, xKey >= 0 ? domain.locateKey(res.position, xKey) : -1) +
                           phase.weight * (gc.dot(delta) + 0.5 * delta.dot(hc * delta));
         if (e1 < ev.energy) {
           accepted = res.position;
@@ -527,7 +528,7 @@ void Optimizer<D>::sweepShape(int shape, const PhaseSettings& phase, ShapeSlot& 
         cache.haveMc[std::size_t(i)] = curv;
         if (curv) mc[std::size_t(i)] = domain.curvatureMagnitude(accepted);
         movedTo(i, accepted, cache);
-        if (keyed) keys[std::size_t(i)] = domain.locateKey(accepted);
+        if (keyed) keys[std::size_t(i)] = domain.locateKey(accepted, keys[std::size_t(i)]);
       }
     }
     const double meanTime = std::max(1.0, timeCount ? timeSum / timeCount : 1.0);

@@ -67,10 +67,6 @@ FaceFrame frameOf(const TriangleMesh& m, int f) {
   return fr;
 }
 
-struct Entry {
-  int column;
-  float distance;
-};
 
 }  // namespace
 
@@ -78,60 +74,63 @@ struct GeodesicSurfaceDomain::Impl {
   TriangleMesh mesh;
   ClosestPointTree tree;
   std::vector<FaceFrame> frames;
-  std::vector<long long> rowStart;  // per vertex, into entries
-  std::vector<Entry> entries;       // both halves of the table, each row sorted by column
+  std::vector<long long> rowStart;  // per vertex, into columns / distances
+  std::vector<int> columns;         // both halves of the table, each row sorted by column
+  std::vector<float> distances;     // parallel to columns
   GeodesicDomainOptions options;
   GeodesicDomainInfo info;
 
   double lookup(int i, int j) const {
     if (i == j) return 0.0;
-    const Entry* b = entries.data() + rowStart[std::size_t(i)];
-    const Entry* e = entries.data() + rowStart[std::size_t(i) + 1];
-    const Entry* it = std::lower_bound(b, e, j, [](const Entry& x, int c) { return x.column < c; });
-    return it != e && it->column == j ? double(it->distance) : kInf;
+    const int* b = columns.data() + rowStart[std::size_t(i)];
+    const int* e = columns.data() + rowStart[std::size_t(i) + 1];
+    const int* it = std::lower_bound(b, e, j);
+    return it != e && *it == j ? double(distances[std::size_t(it - columns.data())]) : kInf;
   }
 
-  Point offset(const Point& a, int fa, const Point& b, int fb) const {
-    if (fa == fb) return a - b;  // inside one face the surface is a plane
-    const FaceFrame& A = frames[std::size_t(fa)];
+  // d(v_i, b) for the corners v_i of face fa (first layer); false when a vertex pair is beyond
+  // the table.
+  bool toPoint(int fa, const Point& b, int fb, double toY[3]) const {
     const FaceFrame& B = frames[std::size_t(fb)];
     double d[3][3];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         d[i][j] = lookup(mesh.F(fa, i), mesh.F(fb, j));
-        if (!std::isfinite(d[i][j])) return Point::Constant(kInf);  // beyond the table: far
+        if (!std::isfinite(d[i][j])) return false;
       }
-    const Eigen::Vector2d y2 = B.coords(b), x2 = A.coords(a);
-    const bool trilaterate = options.interpolation == GeodesicInterpolation::Trilateration;
-    double toY[3];
-    if (trilaterate && B.wellConditioned) {
+    const Eigen::Vector2d y2 = B.coords(b);
+    if (options.interpolation == GeodesicInterpolation::Trilateration && B.wellConditioned) {
       for (int i = 0; i < 3; ++i) toY[i] = (B.source(d[i]) - y2).norm();
     } else {
       const Eigen::Vector3d w = B.wellConditioned ? B.bary(y2) : Eigen::Vector3d::Constant(1.0 / 3);
       for (int i = 0; i < 3; ++i) toY[i] = w[0] * d[i][0] + w[1] * d[i][1] + w[2] * d[i][2];
     }
-    Point off;
-    double dist;
-    if (!A.wellConditioned) {  // a sliver: the mean distance along the chord
-      dist = (toY[0] + toY[1] + toY[2]) / 3.0;
-      const Point chord = a - b;
-      off = chord.norm() > 0 ? Point(chord.normalized() * dist) : Point(Point::Zero());
-    } else if (trilaterate) {
-      const Eigen::Vector2d g = x2 - A.source(toY);  // from the virtual source to x: d grad d
-      dist = g.norm();
-      off = A.lift(g);
-    } else {
-      const Eigen::Vector3d l = A.bary(x2);
-      dist = l[0] * toY[0] + l[1] * toY[1] + l[2] * toY[2];
-      // gradient of the linear interpolant sum_i l_i(x) toY_i in the face plane
-      const Eigen::Vector2d g1 = A.baryInverse.row(0).transpose(), g2 = A.baryInverse.row(1).transpose();
-      const Eigen::Vector2d grad = (toY[1] - toY[0]) * g1 + (toY[2] - toY[0]) * g2;
-      // the interpolant's gradient is not a unit vector: keep its direction, with the length d
-      // (the sampling entropy reads |offset| as the distance)
-      off = grad.norm() > 0 ? Point(dist * A.lift(grad.normalized())) : Point(a - b);
+    return true;
+  }
+
+  Point offset(const Point& a, int fa, const Point& b, int fb) const {
+    const FaceFrame& A = frames[std::size_t(fa)];
+    if (fa == fb) {  // inside one face the surface is a plane
+      const Point v = a - b, n = A.u.cross(A.v);
+      return A.wellConditioned ? Point(v - n.dot(v) * n) : v;
     }
-    (void)dist;
-    return off;
+    double toY[3];
+    if (!toPoint(fa, b, fb, toY)) return Point::Constant(kInf);  // beyond the table: far
+    const Eigen::Vector2d x2 = A.coords(a);
+    const bool trilaterate = options.interpolation == GeodesicInterpolation::Trilateration;
+    if (!A.wellConditioned) {  // a sliver: the mean distance along the chord
+      const double dist = (toY[0] + toY[1] + toY[2]) / 3.0;
+      const Point chord = a - b;
+      return chord.norm() > 0 ? Point(chord.normalized() * dist) : Point(Point::Zero());
+    }
+    if (trilaterate) return A.lift(x2 - A.source(toY));  // from the virtual source to x: d grad d
+    const Eigen::Vector3d l = A.bary(x2);
+    const double dist = l[0] * toY[0] + l[1] * toY[1] + l[2] * toY[2];
+    // gradient of the linear interpolant sum_i l_i(x) toY_i in the face plane; it is not a unit
+    // vector: keep its direction, with the length d (the sampling entropy reads |offset| as d)
+    const Eigen::Vector2d g1 = A.baryInverse.row(0).transpose(), g2 = A.baryInverse.row(1).transpose();
+    const Eigen::Vector2d grad = (toY[1] - toY[0]) * g1 + (toY[2] - toY[0]) * g2;
+    return grad.norm() > 0 ? Point(dist * A.lift(grad.normalized())) : Point(a - b);
   }
 };
 
@@ -192,19 +191,25 @@ GeodesicSurfaceDomain::GeodesicSurfaceDomain(std::shared_ptr<const SurfaceDomain
       });
     impl->rowStart.assign(std::size_t(n) + 1, 0);
     for (int i = 0; i < n; ++i) impl->rowStart[std::size_t(i) + 1] = impl->rowStart[std::size_t(i)] + count[std::size_t(i)];
-    impl->entries.resize(std::size_t(impl->rowStart.back()));
+    std::vector<std::pair<int, float>> entries(std::size_t(impl->rowStart.back()));
     std::vector<long long> fill(impl->rowStart.begin(), impl->rowStart.end() - 1);
     for (int i = 0; i < n; ++i)
       table.forEachInRow(i, [&](int j, double d) {
-        impl->entries[std::size_t(fill[std::size_t(i)]++)] = {j, float(d)};
-        impl->entries[std::size_t(fill[std::size_t(j)]++)] = {i, float(d)};
+        entries[std::size_t(fill[std::size_t(i)]++)] = {j, float(d)};
+        entries[std::size_t(fill[std::size_t(j)]++)] = {i, float(d)};
       });
-    for (int i = 0; i < n; ++i)
-      std::sort(impl->entries.begin() + impl->rowStart[std::size_t(i)],
-                impl->entries.begin() + impl->rowStart[std::size_t(i) + 1],
-                [](const Entry& x, const Entry& y) { return x.column < y.column; });
+    impl->columns.resize(entries.size());
+    impl->distances.resize(entries.size());
+    for (int i = 0; i < n; ++i) {
+      const auto b = entries.begin() + impl->rowStart[std::size_t(i)], e = entries.begin() + impl->rowStart[std::size_t(i) + 1];
+      std::sort(b, e, [](const std::pair<int, float>& x, const std::pair<int, float>& y) { return x.first < y.first; });
+      for (auto it = b; it != e; ++it) {
+        impl->columns[std::size_t(it - entries.begin())] = it->first;
+        impl->distances[std::size_t(it - entries.begin())] = it->second;
+      }
+    }
   }
-  info.lookupBytes = static_cast<long long>(impl->entries.size() * sizeof(Entry) +
+  info.lookupBytes = static_cast<long long>(impl->columns.size() * (sizeof(int) + sizeof(float)) +
                                             impl->rowStart.size() * sizeof(long long));
   info.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   impl_ = std::move(impl);
@@ -226,6 +231,38 @@ double GeodesicSurfaceDomain::edgeQuantile(const TriangleMesh& m, double q) {
 int GeodesicSurfaceDomain::locateKey(const Point& x) const {
   if (!x.allFinite()) return -1;
   return impl_->tree.closest(x).primitive;
+}
+
+int GeodesicSurfaceDomain::locateKey(const Point& x, int hint) const {
+  if (hint >= 0 && hint < impl_->info.faces && x.allFinite()) {
+    const FaceFrame& f = impl_->frames[std::size_t(hint)];
+    if (f.wellConditioned) {
+      const Eigen::Vector3d r = x - f.origin;
+      const Eigen::Vector3d w = f.bary(Eigen::Vector2d(r.dot(f.u), r.dot(f.v)));
+      const double off = std::abs(r.dot(f.u.cross(f.v)));
+      if (w.minCoeff() >= -1e-9 && off <= 0.5 * impl_->info.meanEdge) return hint;
+    }
+  }
+  return locateKey(x);
+}
+
+bool GeodesicSurfaceDomain::distanceSource(const Point& a, int keyA, const Point& b, int keyB, Point& source,
+                                           Point& planeNormal) const {
+  const Impl& m = *impl_;
+  if (m.options.interpolation != GeodesicInterpolation::Trilateration || keyA < 0 || keyB < 0 ||
+      keyA >= m.info.faces || keyB >= m.info.faces)
+    return false;
+  const FaceFrame& A = m.frames[std::size_t(keyA)];
+  if (!A.wellConditioned) return false;
+  planeNormal = A.u.cross(A.v);
+  if (keyA == keyB) {
+    source = b;
+    return true;
+  }
+  double toY[3];
+  if (!m.toPoint(keyA, b, keyB, toY)) return false;
+  source = A.origin + A.lift(A.source(toY));
+  return true;
 }
 
 double GeodesicSurfaceDomain::distance(const Point& a, const Point& b) const {

@@ -33,6 +33,10 @@ struct SamplingNeighbor {
   /// never does.
   bool hasOffset = false;
   PointD<D> offset = PointD<D>::Zero();
+  /// SurfaceDomain::distanceSource for the particle's key `sourceKey` (-1: none): at any position
+  /// located on that key the offset is (I - n n^T)(x - source), n = sourceNormal.
+  int sourceKey = -1;
+  PointD<D> source = PointD<D>::Zero(), sourceNormal = PointD<D>::Zero();
 };
 
 struct SurfaceEntropyOptions {
@@ -68,7 +72,12 @@ public:
   Point offset(const Point& xi, int xKey, const SamplingNeighbor<D>& nb) const {
     if (!distance_ || nb.index < 0) return xi - nb.position;
     if (!locates_) return distance_->distanceOffset(xi, nb.position);
-    return xKey >= 0 && nb.key >= 0 ? distance_->distanceOffset(xi, xKey, nb.position, nb.key) : Point(xi - nb.position);
+    if (xKey < 0 || nb.key < 0) return xi - nb.position;
+    if (xKey == nb.sourceKey) {
+      const Point v = xi - nb.source;
+      return v - nb.sourceNormal.dot(v) * nb.sourceNormal;
+    }
+    return distance_->distanceOffset(xi, xKey, nb.position, nb.key);
   }
   Point offset(const Point& xi, const SamplingNeighbor<D>& nb) const { return offset(xi, -1, nb); }
   /// The offset at the particle's current position: the cached one when present.

@@ -88,6 +88,12 @@ public:
   bool locatesPoints() const override { return true; }
   /// The face of the surface mesh closest to x (ties: lowest face); -1 when x is not finite.
   int locateKey(const Point& x) const override;
+  /// The hint when x projects inside the hint's face (barycentrics >= -1e-9) within half a mean
+  /// edge of its plane; else locateKey(x).
+  int locateKey(const Point& x, int hint) const override;
+  /// Trilateration: the virtual source of b in keyA's plane (inside one face: b itself).
+  bool distanceSource(const Point& a, int keyA, const Point& b, int keyB, Point& source,
+                      Point& planeNormal) const override;
   /// Geodesic distance (+infinity beyond the table).
   double distance(const Point& a, const Point& b) const override;
   Point distanceOffset(const Point& a, const Point& b) const override;

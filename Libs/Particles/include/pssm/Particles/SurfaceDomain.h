@@ -84,6 +84,17 @@ public:
   /// cannot be located (then the Euclidean offset is used for it). Domains that do not locate
   /// points return 0. Deterministic: a function of x only.
   virtual int locateKey(const Point& x) const { return 0; }
+  /// locateKey with a hint (the key of a point near x, e.g. the particle's before a step): the
+  /// hint when x lies on it, else locateKey(x). Deterministic: a function of x and the hint.
+  virtual int locateKey(const Point& x, int hint) const { return locateKey(x); }
+  /// For located points: a point S and unit normal n with distanceOffset(a', keyA, b, keyB) =
+  /// (I - n n^T)(a' - S) for every a' located on keyA (a virtual source in keyA's plane), so a
+  /// caller can move a' inside keyA without recomputing the distance. False when the domain's
+  /// distance has no such form (then call distanceOffset) or the pair is beyond the range.
+  virtual bool distanceSource(const Point& a, int keyA, const Point& b, int keyB, Point& source,
+                              Point& planeNormal) const {
+    return false;
+  }
   /// distanceOffset for located points (keys from locateKey, both >= 0). An infinite vector when
   /// the pair is farther than intrinsicRange() (not known). Default: the unkeyed form.
   virtual Point distanceOffset(const Point& a, int keyA, const Point& b, int keyB) const {

@@ -90,30 +90,32 @@ TriangleMesh smoothSurface(const TriangleMesh& mesh, int iterations, double pass
   return fromVtkPolyData(windowedSincSmoothing(toVtkPolyData(mesh), iterations, passband), /*withPointData=*/false);
 }
 
-TriangleMesh decimateSurface(const TriangleMesh& mesh, int targetVertices) {
+namespace {
+// Run a VTK decimation filter (configured by `configure`) to about targetVertices; outward faces.
+template <class Filter, class Configure>
+TriangleMesh decimateWith(const TriangleMesh& mesh, int targetVertices, Configure&& configure) {
   if (targetVertices <= 0 || mesh.numVertices() <= targetVertices) return mesh;
-  vtkNew<vtkQuadricDecimation> f;
+  vtkNew<Filter> f;
   f->SetInputData(toVtkPolyData(mesh));
   f->SetTargetReduction(1.0 - double(targetVertices) / double(mesh.numVertices()));
-  f->VolumePreservationOn();
+  configure(f.GetPointer());
   f->Update();
   TriangleMesh out = fromVtkPolyData(f->GetOutput(), /*withPointData=*/false);
   if (enclosedVolume(out) < 0) out.F.col(1).swap(out.F.col(2));
   return out;
 }
+}  // namespace
+
+TriangleMesh decimateSurface(const TriangleMesh& mesh, int targetVertices) {
+  return decimateWith<vtkQuadricDecimation>(mesh, targetVertices, [](vtkQuadricDecimation* f) { f->VolumePreservationOn(); });
+}
 
 TriangleMesh decimateSurfaceKeepingTopology(const TriangleMesh& mesh, int targetVertices) {
-  if (targetVertices <= 0 || mesh.numVertices() <= targetVertices) return mesh;
-  vtkNew<vtkDecimatePro> f;
-  f->SetInputData(toVtkPolyData(mesh));
-  f->SetTargetReduction(1.0 - double(targetVertices) / double(mesh.numVertices()));
-  f->PreserveTopologyOn();
-  f->SplittingOff();
-  f->BoundaryVertexDeletionOff();
-  f->Update();
-  TriangleMesh out = fromVtkPolyData(f->GetOutput(), /*withPointData=*/false);
-  if (enclosedVolume(out) < 0) out.F.col(1).swap(out.F.col(2));
-  return out;
+  return decimateWith<vtkDecimatePro>(mesh, targetVertices, [](vtkDecimatePro* f) {
+    f->PreserveTopologyOn();
+    f->SplittingOff();
+    f->BoundaryVertexDeletionOff();
+  });
 }
 
 Matrix4 icpTransform(const TriangleMesh& source, const TriangleMesh& target, bool similarity, int iterations,

@@ -49,6 +49,24 @@ PositionsD<3> bumpyEllipsoid(int n, double twist, const PointD<3>& c) {
   return P;
 }
 
+/// A hand-like outline: ellipse (16, 10) with four narrow radial fingers towards the top whose
+/// lengths are given (star-shaped, sampled uniformly in angle), centred at c.
+PositionsD<2> fingeredEllipse(int n, double offset, const PointD<2>& c, const std::vector<double>& lengths) {
+  PositionsD<2> P(n, 2);
+  const double at[4] = {0.9, 1.35, 1.8, 2.25};
+  for (int k = 0; k < n; ++k) {
+    const double a = offset + 2 * kPi * k / n;
+    const PointD<2> e(16 * std::cos(a), 10 * std::sin(a));
+    double extra = 0;
+    for (int f = 0; f < 4; ++f) {
+      const double da = std::remainder(a - at[f], 2 * kPi);
+      extra += lengths[std::size_t(f)] * std::exp(-da * da / (2 * 0.09 * 0.09));
+    }
+    P.row(k) = (c + e * (1 + extra / e.norm())).transpose();
+  }
+  return P;
+}
+
 template <unsigned D>
 TransformD<D> similarity(double s, const MatrixD<D>& R, const PointD<D>& t) {
   TransformD<D> T = TransformD<D>::Identity();
@@ -117,6 +135,31 @@ TEST(SurfaceAlignment, RecoversKnownSimilarities2D) {
     EXPECT_LT(r.translation, 0.01 * size) << k;
     EXPECT_NEAR(r.scale, 1.0, 0.01) << k;
     EXPECT_TRUE(al.converged[k + 1]) << k;
+  }
+}
+
+// Shapes that differ (fingers of other lengths), half of them turned by 90 degrees, scaled and
+// shifted: ICP with a free scale shrank the turned copies onto part of shape 0 (scale 0.05-0.5
+// on the 2D fingers cohort) and the identity start won; with the scale kept at the centroid-size
+// ratio and trimmed pairs the rotation is recovered to within the shapes' own disagreement.
+TEST(SurfaceAlignment, TurnedShapesThatDifferKeepTheirScale2D) {
+  const PointD<2> c0(0, 0);
+  std::vector<PositionsD<2>> samples{fingeredEllipse(2400, 0, c0, {26, 34, 31, 22})};
+  const std::vector<std::vector<double>> lengths{{22, 37, 29, 25}, {29, 31, 34, 19}, {24, 36, 28, 24}, {28, 35, 33, 20}};
+  std::vector<TransformD<2>> known;
+  for (std::size_t k = 0; k < lengths.size(); ++k) {
+    const double turn = k % 2 == 0 ? 90 : -90;
+    known.push_back(similarity<2>(1.15, rot2(turn * kDeg), PointD<2>(40, 25)));
+    samples.push_back(apply<2>(known.back(), fingeredEllipse(2000 + 100 * int(k), 0.3 * double(k + 1), c0, lengths[k])));
+  }
+  const SurfaceAlignmentResult<2> al = alignSurfaces<2>(samples, true);
+  for (std::size_t k = 0; k < lengths.size(); ++k) {
+    const Residual r = residual<2>(al.toReference[k + 1], known[k], c0);
+    std::cout << "[measure] 2D fingers turned: angle error " << r.angleDeg << " deg, translation error " << r.translation
+              << ", scale " << r.scale << ", rms " << al.rms[k + 1] << "\n";
+    EXPECT_LT(r.angleDeg, 3.0) << k;
+    EXPECT_NEAR(r.scale, 1.0, 0.05) << k;
+    EXPECT_LT(r.translation, 2.0) << k;
   }
 }
 

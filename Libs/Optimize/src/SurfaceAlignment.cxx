@@ -14,6 +14,8 @@ namespace {
 constexpr double kAlignedDegrees = 20.0;  ///< identity start turned less than this: already aligned
 constexpr double kAlignedRmsRatio = 2.0;  ///< ... and within this factor of the best RMS
 constexpr Eigen::Index kSourcePoints = 800;
+constexpr double kTrimFraction = 0.8;     ///< each ICP fit uses the closest 80% of the pairs
+constexpr double kStartTurnDegrees = 15;  ///< principal-axes starts are also tried turned by +-15 degrees
 
 template <unsigned D>
 struct Similarity {
@@ -43,33 +45,61 @@ template <unsigned D>
 struct Icp {
   const PositionsD<D>& ref;
   const detail::PointGrid<D>& refGrid;
-  bool scaling;
   int maxIterations;
   double tolerance;
 
-  /// ICP of `src` onto ref from T; returns the RMS of the last pairing.
+  /// ICP of `src` onto ref from T, keeping T's scale: each iteration pairs every source point
+  /// with its nearest reference sample and fits the rotation and translation to the closest
+  /// kTrimFraction of the pairs. A free scale lets nearest-point ICP shrink the source onto part
+  /// of the reference (2D fingers turned by 90 degrees: scale 0.05-0.5); unmatched parts (a
+  /// finger that is longer on one shape) must not pull the fit. Returns the RMS of the last pairing.
   double run(const PositionsD<D>& src, Similarity<D>& T, int& iterations, bool& converged) const {
-    PositionsD<D> matched(src.rows(), int(D));
+    const Eigen::Index n = src.rows();
+    const Eigen::Index keep = std::clamp<Eigen::Index>(Eigen::Index(kTrimFraction * double(n)), std::min<Eigen::Index>(n, D + 1), n);
+    std::vector<Eigen::Index> match(static_cast<std::size_t>(n));
+    std::vector<std::pair<double, Eigen::Index>> order(static_cast<std::size_t>(n));
+    PositionsD<D> A(keep, int(D)), B(keep, int(D));
     double previous = std::numeric_limits<double>::infinity(), rms = previous;
     converged = false;
     for (iterations = 0; iterations < maxIterations; ++iterations) {
       double sum = 0;
-      for (Eigen::Index i = 0; i < src.rows(); ++i) {
+      for (Eigen::Index i = 0; i < n; ++i) {
         const auto [d, j] = refGrid.nearest(T(src.row(i).transpose()));
-        matched.row(i) = ref.row(j);
+        match[std::size_t(i)] = j;
+        order[std::size_t(i)] = {d, i};
         sum += d * d;
       }
-      rms = std::sqrt(sum / double(src.rows()));
+      rms = std::sqrt(sum / double(n));
       if (std::isfinite(previous) && std::abs(previous - rms) <= tolerance * std::max(previous, 1e-300)) {
         converged = true;
         break;
       }
       previous = rms;
-      T = fit<D>(src, matched, scaling);
+      // closest pairs first (ties by index: the same fit for any thread count)
+      std::sort(order.begin(), order.end());
+      for (Eigen::Index k = 0; k < keep; ++k) {
+        const Eigen::Index i = order[std::size_t(k)].second;
+        A.row(k) = T.s * src.row(i);
+        B.row(k) = ref.row(match[std::size_t(i)]);
+      }
+      const double s = T.s;
+      T = fit<D>(A, B, false);
+      T.s = s;
     }
     return rms;
   }
 };
+
+/// Rotation by `degrees` in the plane of coordinate axes a and b.
+template <unsigned D>
+MatrixD<D> planeRotation(int a, int b, double degrees) {
+  const double r = degrees * 3.14159265358979323846 / 180.0;
+  MatrixD<D> Q = MatrixD<D>::Identity();
+  Q(a, a) = Q(b, b) = std::cos(r);
+  Q(a, b) = -std::sin(r);
+  Q(b, a) = std::sin(r);
+  return Q;
+}
 
 /// Principal axes (columns, eigenvalues ascending) of the centred points.
 template <unsigned D>
@@ -128,7 +158,7 @@ SurfaceAlignmentResult<D> alignSurfaces(const std::vector<PositionsD<D>>& sample
     const std::size_t s = std::size_t(sl);
     // the reference grid must span this shape's samples too wherever ICP moves them
     const detail::PointGrid<D> refGrid(ref, cell, 4 * extent + 1e-12);
-    const Icp<D> icp{ref, refGrid, scaling, maxIterations, tolerance};
+    const Icp<D> icp{ref, refGrid, maxIterations, tolerance};
     // ICP moves an even subsample of at most kSourcePoints (the reference keeps all its samples)
     const PositionsD<D>& all = samples[s];
     const Eigen::Index m = std::min<Eigen::Index>(all.rows(), kSourcePoints);
@@ -143,13 +173,32 @@ SurfaceAlignmentResult<D> alignSurfaces(const std::vector<PositionsD<D>>& sample
     id.s = s0;
     id.t = cr - s0 * cs;
     starts.push_back(id);
-    for (const auto& F : flips) {
-      Similarity<D> T;
-      T.s = s0;
-      T.R = Ar * F * As.transpose();
-      T.t = cr - s0 * (T.R * cs);
-      starts.push_back(T);
-    }
+    // every proper principal-axes match, also turned by +-kStartTurnDegrees in each coordinate
+    // plane (shapes that differ, such as fingers of other lengths, tilt the axes by a few degrees
+    // and ICP from the match alone can stop 5-7 degrees off)
+    std::vector<MatrixD<D>> turns{MatrixD<D>::Identity()};
+    for (int a = 0; a < int(D); ++a)
+      for (int b = a + 1; b < int(D); ++b)
+        for (double sign : {-1.0, 1.0}) turns.push_back(planeRotation<D>(a, b, sign * kStartTurnDegrees));
+    for (const auto& F : flips)
+      for (const auto& Q : turns) {
+        Similarity<D> T;
+        T.s = s0;
+        T.R = Q * Ar * F * As.transpose();
+        T.t = cr - s0 * (T.R * cs);
+        starts.push_back(T);
+      }
+    // in 2D also every 30 degrees about the centroids: when the principal axes are nearly
+    // degenerate (a palm with spread fingers) the axes of two shapes that differ can disagree by
+    // any angle
+    if constexpr (D == 2)
+      for (int k = 1; k < 12; ++k) {
+        Similarity<D> T;
+        T.s = s0;
+        T.R = planeRotation<D>(0, 1, 30.0 * k);
+        T.t = cr - s0 * (T.R * cs);
+        starts.push_back(T);
+      }
     const double cellS = std::max(extentOf<D>(all), 1e-12) / std::sqrt(double(all.rows()));
     struct Fit {
       Similarity<D> T;

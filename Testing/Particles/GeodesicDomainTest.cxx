@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include "MeshShapes.h"
@@ -18,12 +19,15 @@ using Vec3 = Eigen::Vector3d;
 
 namespace {
 
+// chordTolerance 0: the table's own distances (most tests measure the table and its interpolation)
 std::shared_ptr<GeodesicSurfaceDomain> geodesicOf(const TriangleMesh& m, double dmax,
-                                                  GeodesicInterpolation scheme = GeodesicInterpolation::Trilateration) {
+                                                  GeodesicInterpolation scheme = GeodesicInterpolation::Trilateration,
+                                                  double chordTolerance = 0.0) {
   auto inner = std::make_shared<MeshSurfaceDomain>(m, MeshDomainOptions{}, "test mesh");
   GeodesicDomainOptions o;
   o.maxDistance = dmax;
   o.interpolation = scheme;
+  o.chordTolerance = chordTolerance;
   return std::make_shared<GeodesicSurfaceDomain>(inner, inner->mesh(), o, "test mesh");
 }
 
@@ -263,4 +267,100 @@ TEST(GeodesicDomain, EdgeQuantileOfAGrid) {
   EXPECT_DOUBLE_EQ(GeodesicSurfaceDomain::edgeQuantile(m, 0.95), std::sqrt(2.0));
   EXPECT_DOUBLE_EQ(GeodesicSurfaceDomain::edgeQuantile(m, 0.0), 1.0);
   EXPECT_EQ(GeodesicSurfaceDomain::edgeQuantile(TriangleMesh{}, 0.95), 0.0);
+}
+
+TEST(GeodesicDomain, ChordBelowTheToleranceTheTableAboveAndASmoothBlendBetween) {
+  const TriangleMesh m = pssm::testing::icosphere(16);
+  auto table = geodesicOf(m, 1.2);
+  auto blended = geodesicOf(m, 1.2, GeodesicInterpolation::Trilateration, 0.02);
+  uint64_t s = 5;
+  int chords = 0, tables = 0, between = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const int fa = int(pssm::testing::uniform01(s) * m.numFaces()), fb = int(pssm::testing::uniform01(s) * m.numFaces());
+    if (fa == fb) continue;
+    const Vec3 a = facePoint(m, fa, randomBary(s)), b = facePoint(m, fb, randomBary(s));
+    const Vec3 t = table->distanceOffset(a, fa, b, fb), o = blended->distanceOffset(a, fa, b, fb);
+    if (!std::isfinite(t[0])) {
+      EXPECT_FALSE(std::isfinite(o[0])) << "a pair beyond the table stays far";
+      continue;
+    }
+    const double ratio = t.norm() / (a - b).norm();
+    if (ratio <= 1.02) {
+      EXPECT_EQ((o - (a - b)).norm(), 0.0);
+      ++chords;
+    } else if (ratio >= 1.04) {
+      EXPECT_EQ((o - t).norm(), 0.0);
+      ++tables;
+    } else {  // between the two, never outside them
+      EXPECT_GE(o.norm(), (a - b).norm() * (1 - 1e-12));
+      EXPECT_LE(o.norm(), t.norm() * (1 + 1e-12));
+      ++between;
+    }
+  }
+  // on the unit sphere the great circle exceeds the chord by 2% at about 0.7 rad, by 4% at 1 rad
+  EXPECT_GT(chords, 100);
+  EXPECT_GT(tables, 50);
+  EXPECT_GT(between, 20);
+  // continuity: swept from the chord side to the table side, the blended distance jumps at most
+  // by the table's own jumps (trilateration is continuous inside a face, not across face edges)
+  // plus the width of the band (2t of the chord) -- never by the whole table-chord difference
+  const Vec3 a = facePoint(m, 0, Vec3::Constant(1.0 / 3));
+  const int fa = blended->locateKey(a);
+  double lastB = -1, lastT = -1;
+  int steps = 0;
+  for (double angle = 0.5; angle < 1.1; angle += 0.002) {
+    const Vec3 axis = a.cross(Vec3::UnitZ()).normalized();
+    Vec3 b;
+    ASSERT_TRUE(blended->tryProject(Eigen::AngleAxisd(angle, axis) * a, b));  // on the mesh
+    const int fb = blended->locateKey(b);
+    const double d = blended->distanceOffset(a, fa, b, fb).norm(), dt = table->distanceOffset(a, fa, b, fb).norm();
+    if (lastB >= 0) {
+      EXPECT_LE(std::abs(d - lastB), std::abs(dt - lastT) + 2 * 0.02 * (a - b).norm() + 0.004) << "at " << angle;
+      ++steps;
+    }
+    lastB = d;
+    lastT = dt;
+  }
+  EXPECT_GT(steps, 250);
+  // across a fold the detour is far beyond any tolerance: the geodesic even with t = 1
+  const Hairpin hp;
+  const TriangleMesh hm = hp.mesh(420, 24);
+  auto fold = geodesicOf(hm, 0.6, GeodesicInterpolation::Trilateration, 1.0);
+  const Vec3 p = hp.at(hp.L - 0.1, 0.05), q = hp.at(hp.L + hp.arc() + 0.1, 0.05);
+  EXPECT_NEAR(fold->distance(p, q), 0.2 + hp.arc(), 0.01 * (0.2 + hp.arc()));
+}
+
+TEST(GeodesicDomain, TrilaterationOnAnIrregularMeshStaysAboveTheChordAndNearlySymmetric) {
+  // an icosphere with its vertices moved by up to 40% of an edge along the surface: irregular
+  // triangles, as a decimated marching-cubes surface has; the radical centre of inconsistent
+  // corner distances must not give distances far below the chord or one-sided pairs
+  TriangleMesh m = pssm::testing::icosphere(20);
+  uint64_t s = 3;
+  const double edge = (m.V.row(m.F(0, 0)) - m.V.row(m.F(0, 1))).norm();
+  for (int v = 0; v < m.numVertices(); ++v) {
+    Vec3 x = m.V.row(v).transpose();
+    const Vec3 j(pssm::testing::uniform01(s) - 0.5, pssm::testing::uniform01(s) - 0.5, pssm::testing::uniform01(s) - 0.5);
+    x = (x + 0.8 * edge * j).normalized();
+    m.V.row(v) = x.transpose();
+  }
+  auto g = geodesicOf(m, 0.9);
+  double worstBelow = 0, worstAsym = 0;
+  int tested = 0;
+  for (int k = 0; k < 12000; ++k) {
+    const int fa = int(pssm::testing::uniform01(s) * m.numFaces()), fb = int(pssm::testing::uniform01(s) * m.numFaces());
+    if (fa == fb) continue;
+    const Vec3 a = facePoint(m, fa, randomBary(s)), b = facePoint(m, fb, randomBary(s));
+    const double c = (a - b).norm();
+    if (c < 3 * edge || c > g->intrinsicRange()) continue;
+    const double ab = g->distanceOffset(a, fa, b, fb).norm(), ba = g->distanceOffset(b, fb, a, fa).norm();
+    ASSERT_TRUE(std::isfinite(ab) && std::isfinite(ba));
+    worstBelow = std::max(worstBelow, 1 - ab / c);
+    worstAsym = std::max(worstAsym, std::abs(ab - ba) / c);
+    ++tested;
+  }
+  std::cout << "[measure] jittered icosphere, " << tested << " pairs: worst shortfall below the chord " << worstBelow
+            << ", worst asymmetry " << worstAsym << " (relative to the chord)\n";
+  EXPECT_GT(tested, 500);
+  EXPECT_LT(worstBelow, 0.06);  // the consistency slack (5% of the corner distances)
+  EXPECT_LT(worstAsym, 0.08);
 }

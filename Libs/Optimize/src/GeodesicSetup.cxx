@@ -66,6 +66,7 @@ std::shared_ptr<GeodesicSurfaceDomain> withGeodesics(std::shared_ptr<const Surfa
   o.maxDistance = geodesicTableRadius(surface, s, particles);
   o.interpolation = s.geodesics.interpolation == "two_layer" ? GeodesicInterpolation::TwoLayerBarycentric
                                                              : GeodesicInterpolation::Trilateration;
+  o.chordTolerance = s.geodesics.chordTolerance;
   auto g = std::make_shared<GeodesicSurfaceDomain>(std::move(domain), surface, o, input);
   const GeodesicDomainInfo& i = g->info();
   log::info(input + ": geodesic table: " + std::to_string(i.vertices) + " vertices, radius " +

@@ -217,6 +217,13 @@ void addInternalTags(ParameterTable& t) {
         "With geodesics_enabled: the distance between two surface points from the table's vertex pairs: "
         "'trilateration' (a virtual source in each face's plane) or 'two_layer' (the chapter's two-layer "
         "barycentric interpolation).");
+  t.add("geodesic_chord_tolerance", T::Double, "0.02",
+        "With geodesics_enabled: a neighbour pair whose table distance is within this relative tolerance of the "
+        "chord (or shorter) uses the chord, one beyond twice the tolerance the table's geodesic, with a smooth blend "
+        "between. On a smooth patch the geodesic exceeds the chord by about c^2/(24 R^2), below the table's "
+        "interpolation error; across gaps and tight folds the detour is far larger. 0: the table's distance for "
+        "every pair (docs/algorithms/geodesic-interactions.md).")
+      .range(0, 1);
   t.add("geodesic_shortcut_report", T::Bool, "0",
         "1: optimize_summary.json reports, per domain, the neighbour pairs within the final kernel support by "
         "Euclidean distance and, of those, the pairs not within it geodesically (interactions across a gap), also "
@@ -594,6 +601,7 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   s.geodesics.verticesPerParticle = p.getInt("geodesic_vertices_per_particle");
   s.geodesics.interpolation = p.getString("geodesic_interpolation");
   s.geodesics.shortcutReport = p.getBool("geodesic_shortcut_report");
+  s.geodesics.chordTolerance = p.getDouble("geodesic_chord_tolerance");
   o.normalEntropy = p.getDouble("normal_entropy");
   o.normalEntropyScale = p.getDouble("normal_entropy_scale");
   if (p.given("covariates_file")) {

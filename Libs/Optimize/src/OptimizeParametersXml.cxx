@@ -83,6 +83,7 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
   x.integer("geodesic_vertices_per_particle", s.geodesics.verticesPerParticle);
   x.tag("geodesic_interpolation", s.geodesics.interpolation);
   x.flag("geodesic_shortcut_report", s.geodesics.shortcutReport);
+  x.num("geodesic_chord_tolerance", s.geodesics.chordTolerance);
   // constraints
   bool anyPlane = false, anySphere = false;
   std::vector<int> planeCounts, sphereCounts;

@@ -17,6 +17,7 @@ namespace pssm {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kTableSlack = 0.05;
 
 // A face in its own plane: corner 0 at the origin, corner 1 on +x (axes u, v in 3D).
 struct FaceFrame {
@@ -41,6 +42,18 @@ struct FaceFrame {
   Eigen::Vector2d source(const double d[3]) const {
     Eigen::Vector2d rhs(d[0] * d[0] - d[1] * d[1] + q1.squaredNorm(), d[0] * d[0] - d[2] * d[2] + q2.squaredNorm());
     return sourceInverse * rhs;
+  }
+  // Whether a trilaterated distance t at the in-plane point y, from corner distances d, is one a
+  // distance function can have: within |y - q_k| of d_k for every corner (1-Lipschitz along the
+  // face), with a slack of kTableSlack d_k for the table's own errors (FIM and the first layer:
+  // below 1% on regular meshes). Inconsistent corner distances (a front that is not a point source's over this face, or
+  // the table's own errors on an irregular mesh) can put the radical centre anywhere, even next
+  // to y; the caller then interpolates the corner distances instead.
+  bool consistent(const double d[3], const Eigen::Vector2d& y, double t) const {
+    const Eigen::Vector2d q[3] = {Eigen::Vector2d::Zero(), q1, q2};
+    for (int k = 0; k < 3; ++k)
+      if (!(std::abs(t - d[k]) <= (y - q[k]).norm() + kTableSlack * d[k] + 1e-12)) return false;
+    return true;
   }
 };
 
@@ -99,11 +112,14 @@ struct GeodesicSurfaceDomain::Impl {
         if (!std::isfinite(d[i][j])) return false;
       }
     const Eigen::Vector2d y2 = B.coords(b);
-    if (options.interpolation == GeodesicInterpolation::Trilateration && B.wellConditioned) {
-      for (int i = 0; i < 3; ++i) toY[i] = (B.source(d[i]) - y2).norm();
-    } else {
-      const Eigen::Vector3d w = B.wellConditioned ? B.bary(y2) : Eigen::Vector3d::Constant(1.0 / 3);
-      for (int i = 0; i < 3; ++i) toY[i] = w[0] * d[i][0] + w[1] * d[i][1] + w[2] * d[i][2];
+    const Eigen::Vector3d w = B.wellConditioned ? B.bary(y2) : Eigen::Vector3d::Constant(1.0 / 3);
+    const bool trilaterate = options.interpolation == GeodesicInterpolation::Trilateration && B.wellConditioned;
+    for (int i = 0; i < 3; ++i) {
+      toY[i] = w[0] * d[i][0] + w[1] * d[i][1] + w[2] * d[i][2];
+      if (trilaterate) {
+        const double t = (B.source(d[i]) - y2).norm();
+        if (B.consistent(d[i], y2, t)) toY[i] = t;
+      }
     }
     return true;
   }
@@ -123,7 +139,10 @@ struct GeodesicSurfaceDomain::Impl {
       const Point chord = a - b;
       return chord.norm() > 0 ? Point(chord.normalized() * dist) : Point(Point::Zero());
     }
-    if (trilaterate) return A.lift(x2 - A.source(toY));  // from the virtual source to x: d grad d
+    if (trilaterate) {  // from the virtual source to x: d grad d
+      const Eigen::Vector2d src = A.source(toY);
+      if (A.consistent(toY, x2, (x2 - src).norm())) return A.lift(x2 - src);
+    }
     const Eigen::Vector3d l = A.bary(x2);
     const double dist = l[0] * toY[0] + l[1] * toY[1] + l[2] * toY[2];
     // gradient of the linear interpolant sum_i l_i(x) toY_i in the face plane; it is not a unit
@@ -261,7 +280,9 @@ bool GeodesicSurfaceDomain::distanceSource(const Point& a, int keyA, const Point
   }
   double toY[3];
   if (!m.toPoint(keyA, b, keyB, toY)) return false;
-  source = A.origin + A.lift(A.source(toY));
+  const Eigen::Vector2d s2 = A.source(toY), a2 = A.coords(a);
+  if (!A.consistent(toY, a2, (a2 - s2).norm())) return false;  // the offset interpolates instead
+  source = A.origin + A.lift(s2);
   return true;
 }
 
@@ -272,12 +293,31 @@ double GeodesicSurfaceDomain::distance(const Point& a, const Point& b) const {
 GeodesicSurfaceDomain::Point GeodesicSurfaceDomain::distanceOffset(const Point& a, const Point& b) const {
   const int ka = locateKey(a), kb = locateKey(b);
   if (ka < 0 || kb < 0) return a - b;
-  return impl_->offset(a, ka, b, kb);
+  return chordBlend(a, b, impl_->offset(a, ka, b, kb));
 }
 
 GeodesicSurfaceDomain::Point GeodesicSurfaceDomain::distanceOffset(const Point& a, int keyA, const Point& b, int keyB) const {
   if (keyA < 0 || keyB < 0 || keyA >= impl_->info.faces || keyB >= impl_->info.faces) return a - b;
-  return impl_->offset(a, keyA, b, keyB);
+  return chordBlend(a, b, impl_->offset(a, keyA, b, keyB));
+}
+
+GeodesicSurfaceDomain::Point GeodesicSurfaceDomain::chordBlend(const Point& a, const Point& b,
+                                                               const Point& tableOffset) const {
+  const double t = impl_->options.chordTolerance;
+  if (!(t > 0)) return tableOffset;
+  const Point chord = a - b;
+  const double c2 = chord.squaredNorm(), g2 = tableOffset.squaredNorm();
+  if (!std::isfinite(g2)) return tableOffset;  // beyond the table: far
+  const double lo = (1 + t) * (1 + t), hi = (1 + 2 * t) * (1 + 2 * t);
+  if (g2 <= lo * c2) return chord;
+  if (g2 >= hi * c2) return tableOffset;
+  const double c = std::sqrt(c2), g = std::sqrt(g2);
+  const double u = (g / c - 1 - t) / t, w = u * u * (3 - 2 * u);  // smoothstep of the excess in (t, 2t)
+  // length and direction blended apart (the two offsets point differently: the chord leaves the
+  // surface, the table's offset lies in the face plane), so the length stays between c and g
+  const Point dir = (1 - w) * chord / c + w * tableOffset / g;
+  const double n = dir.norm();
+  return ((1 - w) * c + w * g) * (n > 0 ? Point(dir / n) : Point(chord / c));
 }
 
 void GeodesicSurfaceDomain::refineNeighbors(const Point& x, double radius, const PositionsD<3>& positions,
@@ -287,7 +327,7 @@ void GeodesicSurfaceDomain::refineNeighbors(const Point& x, double radius, const
   for (const Neighbor& nb : found) {
     const Point y = positions.row(nb.index).transpose();
     const int ky = locateKey(y);
-    const double d = (kx < 0 || ky < 0) ? (x - y).norm() : impl_->offset(x, kx, y, ky).norm();
+    const double d = (kx < 0 || ky < 0) ? (x - y).norm() : chordBlend(x, y, impl_->offset(x, kx, y, ky)).norm();
     if (d < radius) found[kept++] = {nb.index, d};
   }
   found.resize(kept);
@@ -317,7 +357,7 @@ GeodesicSurfaceDomain::GapCount GeodesicSurfaceDomain::gapInteractions(const Pos
       for (int j = 0; j < n && usesGap; ++j) {
         const Point b = positions.row(j).transpose();
         if (j == i || !((a - b).norm() < range) || keys[std::size_t(i)] < 0 || keys[std::size_t(j)] < 0) continue;
-        if (impl_->offset(a, keys[std::size_t(i)], b, keys[std::size_t(j)]).norm() < range) usesGap = false;
+        if (distanceOffset(a, keys[std::size_t(i)], b, keys[std::size_t(j)]).norm() < range) usesGap = false;
       }
     }
     for (int j = 0; j < n; ++j) {
@@ -327,7 +367,7 @@ GeodesicSurfaceDomain::GapCount GeodesicSurfaceDomain::gapInteractions(const Pos
       if (!(e < r) || !(e > 0)) continue;
       ++c.interactions;
       const int ki = keys[std::size_t(i)], kj = keys[std::size_t(j)];
-      const double d = ki < 0 || kj < 0 ? e : impl_->offset(a, ki, b, kj).norm();
+      const double d = ki < 0 || kj < 0 ? e : impl_->offset(a, ki, b, kj).norm();  // the table's detour, not the chord blend
       if (d > r && d > 1.5 * e) {
         ++c.acrossGap;
         if (usesGap) ++c.acrossGapUsed;

@@ -75,7 +75,7 @@ public:
     if (xKey < 0 || nb.key < 0) return xi - nb.position;
     if (xKey == nb.sourceKey) {
       const Point v = xi - nb.source;
-      return v - nb.sourceNormal.dot(v) * nb.sourceNormal;
+      return distance_->chordBlend(xi, nb.position, v - nb.sourceNormal.dot(v) * nb.sourceNormal);
     }
     return distance_->distanceOffset(xi, xKey, nb.position, nb.key);
   }

@@ -41,6 +41,14 @@ enum class GeodesicInterpolation {
 struct GeodesicDomainOptions {
   double maxDistance = 0;  ///< the table's d_max (physical units); must be > 0
   GeodesicInterpolation interpolation = GeodesicInterpolation::Trilateration;
+  /// Where the table's distance g of a pair is within this relative tolerance of the chord c
+  /// (g <= (1 + t) c, or shorter than the chord), the pair uses the chord; from (1 + 2t) c on the
+  /// table's geodesic; in between a smooth blend. On a smooth patch the geodesic exceeds the chord
+  /// by about c^2 / (24 R^2) (R the radius of curvature), far below the table's interpolation
+  /// error (about 1-2% at a few edges, more on irregular decimated meshes), so there the chord is
+  /// the better estimate of the geodesic; across a gap or around a tight fold the table's detour
+  /// is large and is used. 0: the table everywhere.
+  double chordTolerance = 0.02;
 };
 
 /// What was built, for the run summary and the benchmarks.
@@ -98,6 +106,10 @@ public:
   double distance(const Point& a, const Point& b) const override;
   Point distanceOffset(const Point& a, const Point& b) const override;
   Point distanceOffset(const Point& a, int keyA, const Point& b, int keyB) const override;
+  /// The chord a - b where |tableOffset| <= (1 + t) |a - b|, tableOffset from (1 + 2t) |a - b| on,
+  /// (1 - w) (a - b) + w tableOffset between (w the smoothstep of the excess), t = chordTolerance;
+  /// an infinite tableOffset (beyond the table) is kept.
+  Point chordBlend(const Point& a, const Point& b, const Point& tableOffset) const override;
   /// Keeps the candidates with distance() < radius (locating every point: slow; the optimizer
   /// refines with keys instead).
   void refineNeighbors(const Point& x, double radius, const PositionsD<3>& positions,

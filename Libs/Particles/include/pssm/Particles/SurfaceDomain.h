@@ -88,12 +88,22 @@ public:
   /// hint when x lies on it, else locateKey(x). Deterministic: a function of x and the hint.
   virtual int locateKey(const Point& x, int hint) const { return locateKey(x); }
   /// For located points: a point S and unit normal n with distanceOffset(a', keyA, b, keyB) =
-  /// (I - n n^T)(a' - S) for every a' located on keyA (a virtual source in keyA's plane), so a
+  /// chordBlend(a', b, (I - n n^T)(a' - S)) for every a' located on keyA (a virtual source in keyA's plane), so a
   /// caller can move a' inside keyA without recomputing the distance. False when the domain's
   /// distance has no such form (then call distanceOffset) or the pair is beyond the range.
   virtual bool distanceSource(const Point& a, int keyA, const Point& b, int keyB, Point& source,
                               Point& planeNormal) const {
     return false;
+  }
+  /// The pair offset a domain with a table of intrinsic distances uses, from the table's offset
+  /// `tableOffset` of a and b (the distanceSource form or the keyed distanceOffset before this
+  /// step): GeodesicSurfaceDomain returns the chord a - b where the table's distance is within
+  /// its interpolation error of the chord (see GeodesicDomainOptions::chordTolerance). Default:
+  /// tableOffset.
+  virtual Point chordBlend(const Point& a, const Point& b, const Point& tableOffset) const {
+    (void)a;
+    (void)b;
+    return tableOffset;
   }
   /// distanceOffset for located points (keys from locateKey, both >= 0). An infinite vector when
   /// the pair is farther than intrinsicRange() (not known). Default: the unkeyed form.

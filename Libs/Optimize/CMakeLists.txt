@@ -8,5 +8,5 @@ pssm_add_component(NAME Optimize
   SOURCES ${PSSM_OPTIMIZE_SOURCES}
   PUBLIC_DEPS ParticleSSM::Particles ParticleSSM::Alignment ParticleSSM::IO ParticleSSM::Common Eigen3::Eigen
               OpenMP::OpenMP_CXX
-  PRIVATE_DEPS ParticleSSM::ImageIO ParticleSSM::Statistics ParticleSSM::Groom ParticleSSM::Mesh
+  PRIVATE_DEPS ParticleSSM::ImageIO ParticleSSM::Statistics ParticleSSM::Groom ParticleSSM::Mesh ParticleSSM::MeshIO
                nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@ pssm_target_warnings(pssmMeshTestShapes)
 
 pssm_add_gtest(NAME pssmMeshTests
   SOURCES MeshTopologyTest.cxx MeshFIMTest.cxx GeodesicTableTest.cxx LandmarkDistanceTest.cxx ClosestPointTreeTest.cxx
+          SurfaceFieldsTest.cxx
   LIBS ParticleSSM::Mesh pssmMeshTestShapes
   LABEL unit)
 

@@ -81,3 +81,14 @@ pssm_add_gtest(NAME OptimizeNormalRunTests
   SOURCES NormalEntropyRunTest.cxx
   LIBS pssmOptimizeTestSupport
   LABEL integration)
+
+# Geodesic distance-to-landmark and per-vertex scalar features (issue 13): values and Jacobians on
+# spheres, the landmark / .fea readers, label, count, snap and component checks of the set-up
+# (an internal of Optimize: src/SurfaceFeatureSetup.h).
+if(TARGET pssmMeshTestShapes)
+  pssm_add_gtest(NAME OptimizeLandmarkTests
+    SOURCES LandmarkFeatureTest.cxx
+    LIBS pssmOptimizeTestSupport ParticleSSM::Mesh ParticleSSM::MeshIO pssmMeshTestShapes
+    LABEL unit)
+  target_include_directories(OptimizeLandmarkTests PRIVATE ${PROJECT_SOURCE_DIR}/Libs/Optimize/src)
+endif()

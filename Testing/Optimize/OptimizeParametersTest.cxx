@@ -336,8 +336,17 @@ TEST(OptimizeParameters, AttributeTagsAreReadAndTheirCountsChecked) {
             std::string::npos);
   EXPECT_NE(errorOf(kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n<use_normals>1</use_normals>\n"
                            "<attributes_per_domain>2</attributes_per_domain>\n<attribute_scales>1 1 1 1 1</attribute_scales>\n")
-                .find("not supported"),
+                .find("<attributes_per_domain> needs <attribute_files> (.fea) or <attribute_point_data>"),
             std::string::npos);
+  // per-vertex attributes (issue 13): one scale each after xyz / normals, one .fea file each per shape
+  const std::string fea = errorOf(kMin + "<mesh_based_attributes>1</mesh_based_attributes>\n<use_normals>1</use_normals>\n"
+                                         "<attributes_per_domain>2</attributes_per_domain>\n<attribute_scales>1 1 1 1</attribute_scales>\n"
+                                         "<attribute_files>a.fea</attribute_files>\n");
+  EXPECT_NE(fea.find("<attribute_scales> has 4 numbers; the attributes need 5: per domain type 3 (2) for use_xyz, then 3 "
+                     "(2) for use_normals, then one per attributes_per_domain"),
+            std::string::npos)
+      << fea;
+  EXPECT_NE(fea.find("<attribute_files> has 1 files; 2 shapes with 2 attributes each need 4"), std::string::npos) << fea;
   EXPECT_NE(errorOf(kMin + "<use_normals>yes</use_normals>\n").find("use_normals"), std::string::npos);
   EXPECT_NE(errorOf(kMin + "<normal_entropy>-1</normal_entropy>\n").find("normal_entropy"), std::string::npos);
   // without mesh_based_attributes the lists are read but not checked (v5.2 reads them only then)

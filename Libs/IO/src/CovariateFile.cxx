@@ -11,9 +11,8 @@
 #include "pssm/IO/Parameters.h"
 
 namespace pssm {
-namespace {
 
-std::vector<std::string> splitCsvLine(const std::string& line) {
+std::vector<std::string> splitCsvFields(const std::string& line) {
   std::vector<std::string> out;
   std::string field;
   std::stringstream ss(line);
@@ -25,6 +24,8 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
   if (!line.empty() && line.back() == ',') out.push_back("");
   return out;
 }
+
+namespace {
 
 bool namesFile(const std::string& name, const std::string& listed) {
   const std::filesystem::path p(listed);
@@ -47,7 +48,7 @@ CovariateTable readCovariateCsv(const std::string& path) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
-    const auto fields = splitCsvLine(line);
+    const auto fields = splitCsvFields(line);
     if (t.columns.empty()) {
       t.columns = fields;
       t.headerLine = lineNo;

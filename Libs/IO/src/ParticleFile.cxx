@@ -1,14 +1,18 @@
 #include "pssm/IO/ParticleFile.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "pssm/Common/AtomicFile.h"
 #include "pssm/Common/Exceptions.h"
+#include "pssm/IO/CovariateFile.h"
 #include "pssm/IO/Parameters.h"
 
 namespace pssm {
@@ -32,6 +36,20 @@ static std::string badNumberMessage(const std::string& tok) {
   return "not a number: '" + tok + "'";
 }
 
+// The numbers of one line of a particle file (empty for a blank line); ParseError at file:line
+// for a token that is not a finite number.
+static std::vector<double> numbersOfLine(const std::string& path, int lineNo, const std::string& line) {
+  std::istringstream ls(line);
+  std::string tok;
+  std::vector<double> row;
+  while (ls >> tok) {
+    double v;
+    if (!parseDoubleStrict(tok, v)) throw ParseError(path, lineNo, "", badNumberMessage(tok));
+    row.push_back(v);
+  }
+  return row;
+}
+
 PointMatrix readParticles(const std::string& path, int dim) {
   std::ifstream in = openInput(path);
   std::vector<double> values;
@@ -39,14 +57,7 @@ PointMatrix readParticles(const std::string& path, int dim) {
   int lineNo = 0, rows = 0;
   while (std::getline(in, line)) {
     ++lineNo;
-    std::istringstream ls(line);
-    std::string tok;
-    std::vector<double> row;
-    while (ls >> tok) {
-      double v;
-      if (!parseDoubleStrict(tok, v)) throw ParseError(path, lineNo, "", badNumberMessage(tok));
-      row.push_back(v);
-    }
+    const std::vector<double> row = numbersOfLine(path, lineNo, line);
     if (row.empty()) continue;
     if (dim == 0) {
       if (row.size() != 2 && row.size() != 3)
@@ -87,6 +98,117 @@ std::vector<PointMatrix> readParticleSet(const std::vector<std::string>& paths, 
     if (out.back().rows() != out.front().rows())
       throw ParseError(p, 0, "", "has " + std::to_string(out.back().rows()) + " particles but '" + paths.front() +
                                      "' has " + std::to_string(out.front().rows()));
+  }
+  return out;
+}
+
+static bool isCsvPath(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".csv";
+}
+
+static std::vector<LandmarkRow> readLandmarkCsv(const std::string& path, std::ifstream& in) {
+  std::vector<LandmarkRow> rows;
+  std::string line;
+  int lineNo = 0;
+  int col[4] = {-1, -1, -1, -1};  // label, x, y, z
+  std::size_t fields = 0;
+  bool header = false;
+  static const char* kNames[4] = {"label", "x", "y", "z"};
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::vector<std::string> f = splitCsvFields(line);
+    if (!header) {
+      header = true;
+      fields = f.size();
+      for (std::size_t c = 0; c < f.size(); ++c) {
+        std::string h = f[c];
+        for (char& ch : h) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        for (int k = 0; k < 4; ++k)
+          if (h == kNames[k]) {
+            if (col[k] >= 0) throw ParseError(path, lineNo, "", std::string("column '") + kNames[k] + "' appears twice");
+            col[k] = int(c);
+          }
+      }
+      for (int k = 0; k < 4; ++k)
+        if (col[k] < 0)
+          throw ParseError(path, lineNo, "", std::string("the header has no column '") + kNames[k] +
+                                                 "' (a landmark CSV needs label, x, y, z)");
+      continue;
+    }
+    if (f.size() != fields)
+      throw ParseError(path, lineNo, "", std::to_string(f.size()) + " fields, the header has " + std::to_string(fields));
+    LandmarkRow r;
+    r.line = lineNo;
+    r.label = f[std::size_t(col[0])];
+    if (r.label.empty()) throw ParseError(path, lineNo, "", "empty landmark label");
+    for (int k = 0; k < 3; ++k) {
+      const std::string& tok = f[std::size_t(col[k + 1])];
+      if (!parseDoubleStrict(tok, r.x[k])) throw ParseError(path, lineNo, "", badNumberMessage(tok));
+    }
+    rows.push_back(r);
+  }
+  if (!header) throw ParseError(path, 0, "", "empty landmark file (no header row)");
+  return rows;
+}
+
+std::vector<LandmarkRow> readLandmarkFile(const std::string& path, const std::vector<std::string>& rowLabels) {
+  std::ifstream in = openInput(path);
+  std::vector<LandmarkRow> rows;
+  if (isCsvPath(path)) {
+    rows = readLandmarkCsv(path, in);
+  } else {
+    std::string line;
+    int lineNo = 0;
+    while (std::getline(in, line)) {
+      ++lineNo;
+      const std::vector<double> v = numbersOfLine(path, lineNo, line);
+      if (v.empty()) continue;
+      if (v.size() != 3)
+        throw ParseError(path, lineNo, "", "expected 3 coordinates, got " + std::to_string(v.size()));
+      LandmarkRow r;
+      r.line = lineNo;
+      r.x = Vector3(v[0], v[1], v[2]);
+      r.label = std::to_string(rows.size());
+      rows.push_back(r);
+    }
+    if (!rowLabels.empty()) {
+      if (rowLabels.size() != rows.size())
+        throw ParseError(path, rows.empty() ? 0 : rows.back().line, "",
+                         std::to_string(rows.size()) + " landmark points but <landmark_labels> has " +
+                             std::to_string(rowLabels.size()) + " labels (one per point)");
+      for (std::size_t i = 0; i < rows.size(); ++i) rows[i].label = rowLabels[i];
+    }
+  }
+  if (rows.empty()) throw ParseError(path, 0, "", "landmark file holds no points");
+  return rows;
+}
+
+std::vector<double> readFeatureFile(const std::string& path) {
+  std::ifstream in = openInput(path, /*binary=*/true);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto u32 = [&](std::size_t at) {
+    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data() + at);
+    return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
+  };
+  if (bytes.size() < 4) throw ParseError(path, 0, "", "feature file shorter than its 4-byte vertex count");
+  const std::uint64_t n = u32(0);
+  if (bytes.size() != 4 + 4 * n)
+    throw ParseError(path, 0, "", "feature file of " + std::to_string(bytes.size()) + " bytes; its count " +
+                                      std::to_string(n) + " needs " + std::to_string(4 + 4 * n) +
+                                      " (uint32 count, then one float32 per vertex)");
+  std::vector<double> out(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::uint32_t w = u32(4 + 4 * i);
+    float f;
+    std::memcpy(&f, &w, sizeof f);
+    if (!std::isfinite(f))
+      throw ParseError(path, 0, "", "value " + std::to_string(i) + " is not a finite number");
+    out[i] = double(f);
   }
   return out;
 }

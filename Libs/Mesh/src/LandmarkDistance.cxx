@@ -33,6 +33,40 @@ std::vector<std::vector<double>> landmarkDistances(const MeshFIM& fim, const Tri
   return fim.solveBatch(sources, options, stats);
 }
 
+std::vector<std::vector<double>> surfaceLandmarkDistances(const MeshFIM& fim, const TriangleMesh& mesh,
+                                                          const std::vector<SurfaceLandmark>& landmarks,
+                                                          const FimOptions& options,
+                                                          std::vector<FimStatistics>* stats) {
+  checkMesh(fim, mesh, "landmark distances");
+  std::vector<GeodesicSources> sources;
+  std::vector<std::size_t> pointIndex;
+  for (std::size_t i = 0; i < landmarks.size(); ++i) {
+    if (landmarks[i].points.empty())
+      throw InvalidArgument("landmark distances: landmark " + std::to_string(i) + " has no points");
+    for (const auto& p : landmarks[i].points) checkSurfacePoint(mesh, p, "landmark point");
+    if (landmarks[i].polyline) continue;
+    GeodesicSources s;
+    s.points = landmarks[i].points;
+    sources.push_back(std::move(s));
+    pointIndex.push_back(i);
+  }
+  std::vector<FimStatistics> pointStats;
+  std::vector<std::vector<double>> pointFields = fim.solveBatch(sources, options, &pointStats);
+  std::vector<std::vector<double>> out(landmarks.size());
+  if (stats) stats->assign(landmarks.size(), FimStatistics{});
+  for (std::size_t k = 0; k < pointIndex.size(); ++k) {
+    out[pointIndex[k]] = std::move(pointFields[k]);
+    if (stats) (*stats)[pointIndex[k]] = pointStats[k];
+  }
+  for (std::size_t i = 0; i < landmarks.size(); ++i) {
+    if (!landmarks[i].polyline) continue;
+    std::vector<Eigen::Vector3d> line;
+    for (const auto& p : landmarks[i].points) line.push_back(surfacePosition(mesh, p));
+    out[i] = polylineDistance(fim, mesh, line, options);
+  }
+  return out;
+}
+
 namespace {
 double pointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;

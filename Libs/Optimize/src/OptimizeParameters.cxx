@@ -4,6 +4,7 @@
 #include "pssm/IO/CovariateFile.h"
 #include "pssm/Optimize/DomainRegistry.h"
 #include "pssm/Optimize/TimeShapeModels.h"
+#include "SurfaceFeatureParameters.h"
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -51,15 +52,16 @@ void addIoTags(ParameterTable& t) {
                  "With mesh_based_attributes: per domain type, world unit surface normals are attributes (not "
                  "given: off).");
   t.addNoDefault("attributes_per_domain", T::IntList,
-                 "With mesh_based_attributes: mesh feature (.fea) attributes per domain type; only 0 is supported.")
+                 "With mesh_based_attributes: per domain type, the number of per-vertex scalar attributes (3D): "
+                 "values on the vertices of the domain's surface mesh (attribute_files or attribute_point_data), "
+                 "interpolated on the triangle a particle lies on, with a surface gradient "
+                 "(docs/algorithms/landmark-features.md).")
       .atLeast(0);
   t.addNoDefault("attribute_scales", T::DoubleList,
                  "With mesh_based_attributes: one scale per attribute component, domain type by domain type: 3 for "
                  "xyz (2 in 2D) when use_xyz, then 3 (2) for the normal when use_normals, then attributes_per_domain.")
       .atLeast(0);
-  t.addIgnored("mesh_files", T::PathList, "Meshes for mesh features.");
-  t.addIgnored("attribute_files", T::PathList, "Mesh feature files (.fea).");
-  t.addIgnored("attribute_grad_files", T::PathList, "Mesh feature gradients.");
+  addSurfaceFeatureTags(t);
   t.addIgnored("fids", T::PathList, "Voxel-to-face index maps.");
   t.addIgnored("distribution_plane_id", T::Int, "Distribution cutting plane index.");
   t.addIgnored("distribution_cutting_plane", T::DoubleList, "One plane shared by all shapes (9 numbers).");
@@ -395,24 +397,22 @@ void checkAttributes(const Parameters& p, size_t dps, std::vector<ParseIssue>& o
       out.push_back(p.issue(key, std::string("<") + key + "> has " + std::to_string(listSize(p, key)) +
                                      " entries but <domains_per_shape> is " + std::to_string(dps)));
   if (!out.empty()) return;
-  if (sumOf(p, "attributes_per_domain") > 0) {
-    out.push_back(p.issue("attributes_per_domain",
-                          "<attributes_per_domain>: mesh feature attributes (.fea files) are not supported; use 0"));
-    return;
-  }
   const std::vector<int> counts = attributeCounts(p, dps);
   const long vectors = std::accumulate(counts.begin(), counts.end(), 0L);
-  if (vectors == 0) {
-    out.push_back(p.issue("mesh_based_attributes",
-                          "<mesh_based_attributes> 1 but no attribute is on (<use_xyz>, <use_normals>)"));
+  const long scalars = sumOf(p, "attributes_per_domain");
+  if (vectors == 0 && scalars == 0) {
+    out.push_back(p.issue("mesh_based_attributes", "<mesh_based_attributes> 1 but no attribute is on (<use_xyz>, "
+                                                   "<use_normals>, <attributes_per_domain>)"));
     return;
   }
   const long n = long(listSize(p, "attribute_scales"));
-  if (n != 3 * vectors && n != 2 * vectors)
+  if (n != 3 * vectors + scalars && (scalars > 0 || n != 2 * vectors))
     out.push_back(p.issue(p.has("attribute_scales") ? "attribute_scales" : "mesh_based_attributes",
                           "<attribute_scales> has " + std::to_string(n) + " numbers; the attributes need " +
-                              std::to_string(3 * vectors) + " (" + std::to_string(2 * vectors) +
-                              " in 2D): per domain type 3 (2) for use_xyz, then 3 (2) for use_normals"));
+                              std::to_string(3 * vectors + scalars) +
+                              (scalars > 0 ? std::string() : " (" + std::to_string(2 * vectors) + " in 2D)") +
+                              ": per domain type 3 (2) for use_xyz, then 3 (2) for use_normals, then one per "
+                              "attributes_per_domain"));
 }
 
 void checkLists(const Parameters& p, std::vector<ParseIssue>& out) {
@@ -521,6 +521,7 @@ ParameterTable buildTable() {
   t.addCheck(checkLists);
   t.addCheck(checkValues);
   t.addCheck(checkCovariates);
+  t.addCheck(checkSurfaceFeatures);
   return t;
 }
 
@@ -660,6 +661,7 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   }
   if (p.has("fixed_domains")) s.fixedDomains = p.getIntList("fixed_domains");
   s.meshBasedAttributes = p.getBool("mesh_based_attributes");
+  s.surfaceFeatures = surfaceFeatureSettingsFrom(p);
   if (p.has("use_xyz")) s.useXyz = p.getBoolList("use_xyz");
   if (p.has("use_normals")) s.useNormals = p.getBoolList("use_normals");
   if (p.has("attributes_per_domain")) s.attributesPerDomain = p.getIntList("attributes_per_domain");
@@ -670,6 +672,7 @@ OptimizeSettings optimizeSettingsFrom(const Parameters& p) {
   // unset split_placement is the consensus split there (the reference's use_normals case).
   const bool anyXyz = std::find(s.useXyz.begin(), s.useXyz.end(), true) != s.useXyz.end();
   if (s.meshBasedAttributes && !anyXyz && !p.given("split_placement")) o.splitPlacement = 0;
+  if (s.surfaceFeatures.landmarks && p.has("use_xyz") && !anyXyz && !p.given("split_placement")) o.splitPlacement = 0;
   return s;
 }
 

@@ -129,6 +129,18 @@ std::string optimizeParametersXml(const OptimizeSettings& s) {
   if (!s.useNormals.empty()) x.list("use_normals", std::vector<int>(s.useNormals.begin(), s.useNormals.end()));
   if (!s.attributesPerDomain.empty()) x.list("attributes_per_domain", s.attributesPerDomain);
   if (!s.attributeScales.empty()) x.list("attribute_scales", s.attributeScales);
+  const SurfaceFeatureSettings& sf = s.surfaceFeatures;
+  x.flag("use_geodesic_landmark_features", sf.landmarks);
+  if (!sf.landmarkFiles.empty()) x.paths("landmark_files", sf.landmarkFiles);
+  if (!sf.landmarkLabels.empty()) x.paths("landmark_labels", sf.landmarkLabels);
+  x.num("geodesic_landmark_scale", sf.landmarkScale);
+  x.flag("apply_log", sf.applyLog);
+  x.tag("landmark_curves", sf.polylines ? "polyline" : "points");
+  x.num("landmark_snap_tolerance", sf.snapTolerance);
+  x.tag("feature_gradient", sf.faceGradient ? "face" : "vertex");
+  if (!sf.meshFiles.empty()) x.paths("mesh_files", sf.meshFiles);
+  if (!sf.attributeFiles.empty()) x.paths("attribute_files", sf.attributeFiles);
+  if (!sf.attributePointData.empty()) x.paths("attribute_point_data", sf.attributePointData);
   // ParticleSSM's own options
   x.tag("shape_model", o.shapeModel);
   if (!o.shapeModelInput.explanatory.empty()) x.list("explanatory_variable", o.shapeModelInput.explanatory);

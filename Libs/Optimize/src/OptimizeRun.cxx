@@ -63,7 +63,7 @@ template <unsigned D>
 void Run<D>::setup() {
   system_ = detail::buildParticleSystem<D>(s_);
   schedule_ = std::make_unique<Schedule<D>>(*system_, detail::scheduleOptionsOf(s_), opt_.initializeOnly,
-                                            detail::attributeFeatures<D>(s_));
+                                            detail::correspondenceFeatures<D>(s_, *system_));
   schedule_->setDomainNames(detail::domainNames(s_));
   detail::markFixedLandmarks(*system_, s_);
 }

@@ -194,6 +194,7 @@ private:
   const PermutationTestOptions& o_;
   std::string dir_, config_;
   std::unique_ptr<ParticleSystem<D>> system_;
+  typename FeatureShapeMatrix<D>::FeatureList features_;  // built once: every permutation reuses them
   ScheduleOptions options_;
   int modelPhase_ = -1;
   std::vector<PositionsD<D>> sharedPositions_;
@@ -214,6 +215,7 @@ template <unsigned D>
 void PermutationRunner<D>::setupShared() {
   const auto t0 = std::chrono::steady_clock::now();
   system_ = detail::buildParticleSystem<D>(s_);
+  features_ = detail::correspondenceFeatures<D>(s_, *system_);
   options_ = detail::scheduleOptionsOf(s_);
   const std::string model = options_.shapeModel;
   const bool wantRegression = o_.test == PermutationTestKind::Regression;
@@ -224,7 +226,7 @@ void PermutationRunner<D>::setupShared() {
     throw InvalidArgument(s_.parameterFile + ": the " + permutationTestName(o_.test) +
                           " test needs the mixed_effects shape model (<explanatory_variable> with "
                           "<timepts_per_subject> > 1, or subjects), but the file's shape model is '" + model + "'");
-  Schedule<D> schedule(*system_, options_, /*initializeOnly=*/false, detail::attributeFeatures<D>(s_));
+  Schedule<D> schedule(*system_, options_, /*initializeOnly=*/false, features_);
   names_ = detail::domainNames(s_);
   schedule.setDomainNames(names_);
   detail::markFixedLandmarks(*system_, s_);
@@ -270,7 +272,7 @@ Statistics PermutationRunner<D>::compute(int k, std::vector<int>& permutation) {
   }
   system_->setAllLocalPositions(sharedPositions_, /*project=*/false);
   for (int sh = 0; sh < N; ++sh) system_->setProcrustesTransform(sh, sharedTransforms_[std::size_t(sh)]);
-  Schedule<D> schedule(*system_, ok, /*initializeOnly=*/false, detail::attributeFeatures<D>(s_));
+  Schedule<D> schedule(*system_, ok, /*initializeOnly=*/false, features_);
   schedule.setDomainNames(names_);
   schedule.setSurfaceSamples(samples_);
   // this schedule starts with the final particle counts: its plan has no split rounds, so its

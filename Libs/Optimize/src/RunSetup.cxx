@@ -3,6 +3,7 @@
 #include "GeodesicSetup.h"
 
 #include "RunOutputs.h"
+#include "SurfaceFeatureSetup.h"
 
 #include "pssm/Common/Exceptions.h"
 #include "pssm/Common/FileNames.h"
@@ -83,11 +84,16 @@ typename FeatureShapeMatrix<D>::FeatureList attributeFeatures(const OptimizeSett
   std::vector<Vector> xyz(std::size_t(dps), Vector::Zero(int(D))), nrm = xyz;
   bool anyXyz = false, anyNormal = false;
   std::size_t at = 0, need = 0;
-  for (int d = 0; d < dps; ++d) need += D * (std::size_t(on(s.useXyz, d)) + std::size_t(on(s.useNormals, d)));
+  auto scalars = [&](int d) {
+    return std::size_t(d) < s.attributesPerDomain.size() ? std::size_t(std::max(0, s.attributesPerDomain[std::size_t(d)])) : 0;
+  };
+  for (int d = 0; d < dps; ++d)
+    need += D * (std::size_t(on(s.useXyz, d)) + std::size_t(on(s.useNormals, d))) + scalars(d);
   if (s.attributeScales.size() != need)
     throw InvalidArgument(s.parameterFile + ": <attribute_scales> has " + std::to_string(s.attributeScales.size()) +
                           " numbers; the attributes of this " + std::to_string(D) + "D run need " +
-                          std::to_string(need) + " (" + std::to_string(D) + " per use_xyz and per use_normals)");
+                          std::to_string(need) + " (" + std::to_string(D) +
+                          " per use_xyz and per use_normals, one per attributes_per_domain)");
   for (int d = 0; d < dps; ++d) {
     if (on(s.useXyz, d)) {
       anyXyz = true;
@@ -97,10 +103,37 @@ typename FeatureShapeMatrix<D>::FeatureList attributeFeatures(const OptimizeSett
       anyNormal = true;
       for (unsigned k = 0; k < D; ++k) nrm[std::size_t(d)][k] = s.attributeScales[at++];
     }
+    at += scalars(d);  // the per-vertex attributes' scales (surfaceFeatures)
   }
   if (anyXyz) out.push_back(std::make_shared<DomainScaledFeature<D>>(std::make_shared<PositionFeature<D>>(1.0), xyz));
   if (anyNormal) out.push_back(std::make_shared<DomainScaledFeature<D>>(std::make_shared<NormalFeature<D>>(1.0), nrm));
-  if (out.empty()) throw InvalidArgument(s.parameterFile + ": <mesh_based_attributes> 1 but no attribute is on");
+  std::size_t anyScalar = 0;
+  for (int d = 0; d < dps; ++d) anyScalar += scalars(d);
+  if (out.empty() && anyScalar == 0)
+    throw InvalidArgument(s.parameterFile + ": <mesh_based_attributes> 1 but no attribute is on");
+  return out;
+}
+
+template <unsigned D>
+typename FeatureShapeMatrix<D>::FeatureList correspondenceFeatures(const OptimizeSettings& s,
+                                                                   const ParticleSystem<D>& system,
+                                                                   std::vector<SurfaceFeatureDomainInfo>* info) {
+  auto out = attributeFeatures<D>(s);
+  const double unit = shapeSpaceUnitOf(system);
+  const bool landmarks = s.surfaceFeatures.landmarks;
+  if (landmarks && !s.meshBasedAttributes) {
+    // positions as the schedule's default (world / unit), per domain type unless use_xyz is 0
+    std::vector<Vector> xyz;
+    bool any = false;
+    for (int d = 0; d < s.domainsPerShape; ++d) {
+      const bool on = s.useXyz.empty() || (std::size_t(d) < s.useXyz.size() && s.useXyz[std::size_t(d)]);
+      xyz.push_back(Vector::Constant(int(D), on ? 1.0 : 0.0));
+      any = any || on;
+    }
+    if (any)
+      out.push_back(std::make_shared<DomainScaledFeature<D>>(std::make_shared<PositionFeature<D>>(1.0 / unit), xyz));
+  }
+  for (auto& f : surfaceFeatures<D>(s, system, unit, info)) out.push_back(f);
   return out;
 }
 
@@ -145,6 +178,10 @@ template std::unique_ptr<ParticleSystem<2>> buildParticleSystem<2>(const Optimiz
 template std::unique_ptr<ParticleSystem<3>> buildParticleSystem<3>(const OptimizeSettings&);
 template FeatureShapeMatrix<2>::FeatureList attributeFeatures<2>(const OptimizeSettings&);
 template FeatureShapeMatrix<3>::FeatureList attributeFeatures<3>(const OptimizeSettings&);
+template FeatureShapeMatrix<2>::FeatureList correspondenceFeatures<2>(const OptimizeSettings&, const ParticleSystem<2>&,
+                                                                       std::vector<SurfaceFeatureDomainInfo>*);
+template FeatureShapeMatrix<3>::FeatureList correspondenceFeatures<3>(const OptimizeSettings&, const ParticleSystem<3>&,
+                                                                       std::vector<SurfaceFeatureDomainInfo>*);
 template TimeModelOutputInfo timeModelOutputInfo<2>(const ParticleSystem<2>&, const OptimizeSettings&,
                                                     const std::string&, const std::string&, double);
 template TimeModelOutputInfo timeModelOutputInfo<3>(const ParticleSystem<3>&, const OptimizeSettings&,

@@ -11,6 +11,7 @@
 #include "pssm/Optimize/OptimizeParameters.h"
 #include "pssm/Optimize/Schedule.h"
 #include "pssm/Optimize/TimeModelOutputs.h"
+#include "SurfaceFeatureSetup.h"
 
 namespace pssm::detail {
 
@@ -26,6 +27,14 @@ ScheduleOptions scheduleOptionsOf(const OptimizeSettings& settings);
 /// schedule's positions). InvalidArgument when the scales do not fit a D-dimensional run.
 template <unsigned D>
 typename FeatureShapeMatrix<D>::FeatureList attributeFeatures(const OptimizeSettings& settings);
+
+/// Everything the correspondence term measures: attributeFeatures, then (with
+/// use_geodesic_landmark_features and no mesh_based_attributes) the positions unless use_xyz is 0,
+/// then the landmark and per-vertex attribute features (SurfaceFeatureSetup.h). Empty: positions.
+template <unsigned D>
+typename FeatureShapeMatrix<D>::FeatureList correspondenceFeatures(const OptimizeSettings& settings,
+                                                                   const ParticleSystem<D>& system,
+                                                                   std::vector<SurfaceFeatureDomainInfo>* info = nullptr);
 
 /// One name per domain for log messages: its input's stem.
 std::vector<std::string> domainNames(const OptimizeSettings& settings);

@@ -243,6 +243,20 @@ std::vector<PlannedPhase> planPhases(const ScheduleOptions& o, const std::vector
 // ---- the schedule -------------------------------------------------------------------------
 
 template <unsigned D>
+double shapeSpaceUnitOf(const ParticleSystem<D>& system) {
+  double logSpacing = 0;
+  for (int dom = 0; dom < system.numDomains(); ++dom) logSpacing += std::log(system.domain(dom).spacing());
+  double unit = std::exp(logSpacing / system.numDomains());
+  bool sameSpacing = true;  // then the unit is that spacing exactly (exp(log h) may round)
+  for (int dom = 1; dom < system.numDomains(); ++dom)
+    sameSpacing = sameSpacing && system.domain(dom).spacing() == system.domain(0).spacing();
+  if (sameSpacing) unit = system.domain(0).spacing();
+  return unit;
+}
+template double shapeSpaceUnitOf<2>(const ParticleSystem<2>&);
+template double shapeSpaceUnitOf<3>(const ParticleSystem<3>&);
+
+template <unsigned D>
 Schedule<D>::Schedule(ParticleSystem<D>& system, ScheduleOptions options, bool initializeOnly,
                       typename FeatureShapeMatrix<D>::FeatureList features)
     : system_(system), options_(std::move(options)), initializeOnly_(initializeOnly) {
@@ -259,13 +273,7 @@ Schedule<D>::Schedule(ParticleSystem<D>& system, ScheduleOptions options, bool i
   // domain's smallest spacing): the regularization alpha and the mean-energy pull are then the
   // same for a cohort and for that cohort scaled with its images (1 mm voxels: millimetres, as in
   // the reference). docs/algorithms/optimizer.md, "Units".
-  double logSpacing = 0;
-  for (int dom = 0; dom < system_.numDomains(); ++dom) logSpacing += std::log(system_.domain(dom).spacing());
-  shapeSpaceUnit_ = std::exp(logSpacing / system_.numDomains());
-  bool sameSpacing = true;  // then the unit is that spacing exactly (exp(log h) may round)
-  for (int dom = 1; dom < system_.numDomains(); ++dom)
-    sameSpacing = sameSpacing && system_.domain(dom).spacing() == system_.domain(0).spacing();
-  if (sameSpacing) shapeSpaceUnit_ = system_.domain(0).spacing();
+  shapeSpaceUnit_ = shapeSpaceUnitOf(system_);
   positionFeatures_ = features.empty();
   if (features.empty()) features.push_back(std::make_shared<PositionFeature<D>>(1.0 / shapeSpaceUnit_));
   features_ = features;

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "pssm/Common/Exceptions.h"
-#include "pssm/Mesh/ClosestPointTree.h"
+#include "pssm/Mesh/LocatedSurface.h"
 #include "pssm/Mesh/GeodesicTable.h"
 #include "pssm/Mesh/MeshFIM.h"
 
@@ -18,62 +18,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// A face in its own plane: corner 0 at the origin, corner 1 on +x (axes u, v in 3D).
-struct FaceFrame {
-  Eigen::Vector3d origin, u, v;
-  Eigen::Vector2d q1, q2;
-  Eigen::Matrix2d sourceInverse;  // inverse of the rows 2 q_k^T (virtual source)
-  Eigen::Matrix2d baryInverse;    // inverse of the columns (q1, q2) (barycentrics)
-  bool wellConditioned = false;
-
-  Eigen::Vector2d coords(const Eigen::Vector3d& p) const {
-    const Eigen::Vector3d r = p - origin;
-    return {r.dot(u), r.dot(v)};
-  }
-  Eigen::Vector3d lift(const Eigen::Vector2d& w) const { return w.x() * u + w.y() * v; }
-  // Barycentrics of an in-plane point (corner weights 0, 1, 2), unclamped.
-  Eigen::Vector3d bary(const Eigen::Vector2d& y) const {
-    const Eigen::Vector2d l = baryInverse * y;
-    return {1.0 - l.x() - l.y(), l.x(), l.y()};
-  }
-  // The virtual source: the in-plane point at distance d_k from corner k (least-squares in the
-  // differences of the circle equations; exact when the distances are those of a point source).
-  Eigen::Vector2d source(const double d[3]) const {
-    Eigen::Vector2d rhs(d[0] * d[0] - d[1] * d[1] + q1.squaredNorm(), d[0] * d[0] - d[2] * d[2] + q2.squaredNorm());
-    return sourceInverse * rhs;
-  }
-};
-
-FaceFrame frameOf(const TriangleMesh& m, int f) {
-  const Eigen::Vector3d p0 = m.V.row(m.F(f, 0)), p1 = m.V.row(m.F(f, 1)), p2 = m.V.row(m.F(f, 2));
-  const Eigen::Vector3d e1 = p1 - p0, e2 = p2 - p0, nrm = e1.cross(e2);
-  FaceFrame fr;
-  fr.origin = p0;
-  const double l1 = e1.norm();
-  fr.u = l1 > 0 ? Eigen::Vector3d(e1 / l1) : Eigen::Vector3d::UnitX();
-  fr.v = nrm.norm() > 0 ? Eigen::Vector3d(nrm.cross(e1).normalized()) : Eigen::Vector3d::UnitY();
-  fr.q1 = Eigen::Vector2d(l1, 0);
-  fr.q2 = Eigen::Vector2d(e2.dot(fr.u), e2.dot(fr.v));
-  Eigen::Matrix2d S;
-  S.row(0) = 2 * fr.q1.transpose();
-  S.row(1) = 2 * fr.q2.transpose();
-  Eigen::Matrix2d B;
-  B.col(0) = fr.q1;
-  B.col(1) = fr.q2;
-  const double scale = e1.squaredNorm() + e2.squaredNorm();
-  fr.wellConditioned = scale > 0 && std::abs(S.determinant()) > 1e-10 * scale && nrm.norm() > 1e-12 * scale;
-  fr.sourceInverse = fr.wellConditioned ? Eigen::Matrix2d(S.inverse()) : Eigen::Matrix2d(Eigen::Matrix2d::Zero());
-  fr.baryInverse = fr.wellConditioned ? Eigen::Matrix2d(B.inverse()) : Eigen::Matrix2d(Eigen::Matrix2d::Zero());
-  return fr;
-}
-
-
 }  // namespace
 
 struct GeodesicSurfaceDomain::Impl {
-  TriangleMesh mesh;
-  ClosestPointTree tree;
-  std::vector<FaceFrame> frames;
+  std::shared_ptr<const LocatedSurface> located;  // mesh, closest-face tree, face frames
   std::vector<long long> rowStart;  // per vertex, into columns / distances
   std::vector<int> columns;         // both halves of the table, each row sorted by column
   std::vector<float> distances;     // parallel to columns
@@ -91,7 +39,8 @@ struct GeodesicSurfaceDomain::Impl {
   // d(v_i, b) for the corners v_i of face fa (first layer); false when a vertex pair is beyond
   // the table.
   bool toPoint(int fa, const Point& b, int fb, double toY[3]) const {
-    const FaceFrame& B = frames[std::size_t(fb)];
+    const TriangleMesh& mesh = located->mesh();
+    const FaceFrame& B = located->frame(fb);
     double d[3][3];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
@@ -109,7 +58,7 @@ struct GeodesicSurfaceDomain::Impl {
   }
 
   Point offset(const Point& a, int fa, const Point& b, int fb) const {
-    const FaceFrame& A = frames[std::size_t(fa)];
+    const FaceFrame& A = located->frame(fa);
     if (fa == fb) {  // inside one face the surface is a plane
       const Point v = a - b, n = A.u.cross(A.v);
       return A.wellConditioned ? Point(v - n.dot(v) * n) : v;
@@ -147,21 +96,19 @@ GeodesicSurfaceDomain::GeodesicSurfaceDomain(std::shared_ptr<const SurfaceDomain
   setConstraints(inner_->constraints());
   const auto t0 = std::chrono::steady_clock::now();
   auto impl = std::make_unique<Impl>();
-  impl->mesh = surface;
   impl->options = options;
-  const TriangleMesh& m = impl->mesh;
   try {
-    impl->tree = ClosestPointTree(m);
+    impl->located = std::make_shared<const LocatedSurface>(surface);
   } catch (const InvalidArgument& e) {
     throw InvalidArgument(subject + ": geodesic surface mesh: " + e.what());
   }
+  const TriangleMesh& m = impl->located->mesh();
   GeodesicDomainInfo& info = impl->info;
   info.vertices = m.numVertices();
   info.faces = m.numFaces();
   info.maxDistance = options.maxDistance;
   double edgeSum = 0;
   for (int f = 0; f < m.numFaces(); ++f) {
-    impl->frames.push_back(frameOf(m, f));
     for (int k = 0; k < 3; ++k) {
       const double e = (m.V.row(m.F(f, k)) - m.V.row(m.F(f, (k + 1) % 3))).norm();
       edgeSum += e;
@@ -228,23 +175,9 @@ double GeodesicSurfaceDomain::edgeQuantile(const TriangleMesh& m, double q) {
   return e[at];
 }
 
-int GeodesicSurfaceDomain::locateKey(const Point& x) const {
-  if (!x.allFinite()) return -1;
-  return impl_->tree.closest(x).primitive;
-}
+int GeodesicSurfaceDomain::locateKey(const Point& x) const { return impl_->located->locate(x); }
 
-int GeodesicSurfaceDomain::locateKey(const Point& x, int hint) const {
-  if (hint >= 0 && hint < impl_->info.faces && x.allFinite()) {
-    const FaceFrame& f = impl_->frames[std::size_t(hint)];
-    if (f.wellConditioned) {
-      const Eigen::Vector3d r = x - f.origin;
-      const Eigen::Vector3d w = f.bary(Eigen::Vector2d(r.dot(f.u), r.dot(f.v)));
-      const double off = std::abs(r.dot(f.u.cross(f.v)));
-      if (w.minCoeff() >= -1e-9 && off <= 0.5 * impl_->info.meanEdge) return hint;
-    }
-  }
-  return locateKey(x);
-}
+int GeodesicSurfaceDomain::locateKey(const Point& x, int hint) const { return impl_->located->locate(x, hint); }
 
 bool GeodesicSurfaceDomain::distanceSource(const Point& a, int keyA, const Point& b, int keyB, Point& source,
                                            Point& planeNormal) const {
@@ -252,7 +185,7 @@ bool GeodesicSurfaceDomain::distanceSource(const Point& a, int keyA, const Point
   if (m.options.interpolation != GeodesicInterpolation::Trilateration || keyA < 0 || keyB < 0 ||
       keyA >= m.info.faces || keyB >= m.info.faces)
     return false;
-  const FaceFrame& A = m.frames[std::size_t(keyA)];
+  const FaceFrame& A = m.located->frame(keyA);
   if (!A.wellConditioned) return false;
   planeNormal = A.u.cross(A.v);
   if (keyA == keyB) {
@@ -294,7 +227,8 @@ void GeodesicSurfaceDomain::refineNeighbors(const Point& x, double radius, const
 }
 
 double GeodesicSurfaceDomain::intrinsicRange() const { return impl_->info.range; }
-const TriangleMesh& GeodesicSurfaceDomain::surface() const { return impl_->mesh; }
+const TriangleMesh& GeodesicSurfaceDomain::surface() const { return impl_->located->mesh(); }
+std::shared_ptr<const LocatedSurface> GeodesicSurfaceDomain::locatedSurface() const { return impl_->located; }
 const GeodesicDomainInfo& GeodesicSurfaceDomain::info() const { return impl_->info; }
 const GeodesicDomainOptions& GeodesicSurfaceDomain::options() const { return impl_->options; }
 

@@ -19,6 +19,9 @@
 
 namespace pssm {
 
+/// The fields of one CSV line (split at commas, each trimmed of blanks; no quoting).
+std::vector<std::string> splitCsvFields(const std::string& line);
+
 struct CovariateTable {
   std::string path;                   ///< as given
   int headerLine = 0;                 ///< line of the header row

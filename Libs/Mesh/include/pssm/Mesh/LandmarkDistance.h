@@ -20,6 +20,22 @@ std::vector<std::vector<double>> landmarkDistances(const MeshFIM& fim, const Tri
                                                    std::vector<SurfacePoint>* placed = nullptr,
                                                    std::vector<FimStatistics>* stats = nullptr);
 
+/// A landmark on the surface: one point, an unordered point set (the distance to the nearest of
+/// its points: each is a point source, so the virtual-source update applies) or a polyline (its
+/// points joined in order; polylineDistance).
+struct SurfaceLandmark {
+  std::vector<SurfacePoint> points;
+  bool polyline = false;
+};
+
+/// One field per landmark (point and point-set landmarks in parallel; deterministic). `stats`
+/// receives each field's solver status. Throws InvalidArgument for a landmark without points or
+/// a surface point not on `mesh`.
+std::vector<std::vector<double>> surfaceLandmarkDistances(const MeshFIM& fim, const TriangleMesh& mesh,
+                                                          const std::vector<SurfaceLandmark>& landmarks,
+                                                          const FimOptions& options = {},
+                                                          std::vector<FimStatistics>* stats = nullptr);
+
 /// Distance to a polyline of 3D points: each segment is sampled at spacing <= spacingFraction x
 /// the mean edge length, each sample moved to its closest surface point, and all samples seed
 /// one region field (planar updates: a front from a curve is locally a plane wave).

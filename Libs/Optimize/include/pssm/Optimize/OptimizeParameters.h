@@ -39,6 +39,22 @@ struct GeodesicSettings {
   bool shortcutReport = false;      ///< count pairs across gaps at the end, also without geodesics
 };
 
+/// Geodesic distance-to-landmark and per-vertex scalar correspondence features (dissertation Ch. 6;
+/// issue 13; docs/algorithms/landmark-features.md).
+struct SurfaceFeatureSettings {
+  bool landmarks = false;                 ///< use_geodesic_landmark_features
+  std::vector<std::string> landmarkFiles; ///< one per domain (inputs order)
+  std::vector<std::string> landmarkLabels;///< labels of the rows of particle-format landmark files
+  double landmarkScale = 1.0;             ///< geodesic_landmark_scale (feature units per shape-space unit)
+  bool applyLog = false;                  ///< log(d + mean edge) instead of d
+  bool polylines = false;                 ///< landmark_curves polyline: a label's points joined in file order
+  double snapTolerance = -1;              ///< < 0: 2 x the domain's spacing
+  bool faceGradient = false;              ///< feature_gradient face (default vertex)
+  std::vector<std::string> meshFiles;     ///< mesh_files: the surface of each domain's features
+  std::vector<std::string> attributeFiles;///< .fea files, per domain its attributes_per_domain files
+  std::vector<std::string> attributePointData;  ///< point-data array names, per domain type
+};
+
 /// Everything the file layer (OptimizeRun.h) needs: the files, the domain kind, and the
 /// schedule's plain options (Schedule.h), resolved and checked.
 struct OptimizeSettings {
@@ -51,6 +67,7 @@ struct OptimizeSettings {
   std::string domainType = "image";      ///< DomainRegistry.h name
   ImplicitDomainOptions implicitDomain;  ///< options of "image" domains
   GeodesicSettings geodesics;
+  SurfaceFeatureSettings surfaceFeatures;
   // outputs
   std::string outputDir;
   std::string outputTransformFile = "transform";
@@ -67,7 +84,7 @@ struct OptimizeSettings {
   // correspondence attributes (the reference's mesh_based_attributes; docs/algorithms/normal-entropy.md)
   bool meshBasedAttributes = false;
   std::vector<bool> useXyz, useNormals;   ///< per domain type (empty: off)
-  std::vector<int> attributesPerDomain;   ///< per domain type; only zeros are supported
+  std::vector<int> attributesPerDomain;   ///< per domain type: per-vertex scalar (.fea) attributes
   std::vector<double> attributeScales;    ///< per attribute component, domain type by type
 
   int numberOfShapes() const { return domainsPerShape > 0 ? int(inputs.size()) / domainsPerShape : 0; }

@@ -137,6 +137,11 @@ struct ScheduleResult {
   std::vector<ConvergenceIssue> notConverged;
 };
 
+/// Shape-space unit of a system: the geometric mean of its domains' smallest spacings (exactly
+/// that spacing when all are equal). docs/algorithms/optimizer.md, "Units".
+template <unsigned D>
+double shapeSpaceUnitOf(const ParticleSystem<D>& system);
+
 template <unsigned D>
 class Schedule {
 public:

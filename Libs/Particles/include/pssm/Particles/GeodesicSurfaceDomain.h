@@ -33,6 +33,8 @@
 
 namespace pssm {
 
+class LocatedSurface;  // pssm/Mesh/LocatedSurface.h
+
 enum class GeodesicInterpolation {
   Trilateration,        ///< virtual source in each face's plane (exact on developable patches)
   TwoLayerBarycentric,  ///< D(x, y) = sum_i a_i sum_j b_j d(v_i, w_j) (the chapter's scheme)
@@ -109,6 +111,8 @@ public:
 
   const SurfaceDomain<3>& inner() const { return *inner_; }
   const TriangleMesh& surface() const;
+  /// The located surface mesh (shared: the landmark and attribute features reuse it).
+  std::shared_ptr<const LocatedSurface> locatedSurface() const;
   const GeodesicDomainInfo& info() const;
   const GeodesicDomainOptions& options() const;
 

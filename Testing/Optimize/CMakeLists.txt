@@ -92,3 +92,9 @@ if(TARGET pssmMeshTestShapes)
     LABEL unit)
   target_include_directories(OptimizeLandmarkTests PRIVATE ${PROJECT_SOURCE_DIR}/Libs/Optimize/src)
 endif()
+if(TARGET pssmMeshTestShapes)
+  pssm_add_gtest(NAME OptimizeLandmarkRunTests
+    SOURCES LandmarkRunTest.cxx
+    LIBS pssmOptimizeTestSupport pssmMeshTestShapes ParticleSSM::MeshIO
+    LABEL integration)
+endif()

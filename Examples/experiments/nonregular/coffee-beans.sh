@@ -23,6 +23,8 @@ OPT_ITERATIONS="${PSSM_OPT_ITERATIONS:-600}"
 COUNT="${PSSM_COUNT:-10}"
 mkdir -p "$OUT"
 OUT="$(cd "$OUT" && pwd)"
+# shellcheck source=../common.sh
+source "$here/../common.sh"
 
 echo "== generate: $COUNT one-slot coffee beans (segmentations and .ply surfaces)"
 if [ ! -f "$OUT/cohort/cohort.csv" ]; then
@@ -34,23 +36,7 @@ if [ ! -f "$OUT/cohort/cohort.csv" ]; then
 fi
 
 echo "== groom: distance transforms"
-if [ ! -d "$OUT/groomed" ]; then
-  cat > "$OUT/groom.xml" <<XML
-<?xml version="1.0" ?>
-<groom>
-  <input_dir>cohort</input_dir>
-  <input_glob>*.nrrd</input_glob>
-  <output_dir>groomed</output_dir>
-  <steps>
-    <binarize/>
-    <pad>4</pad>
-    <antialias/>
-    <distance/>
-  </steps>
-</groom>
-XML
-  "$BIN/pssm-groom" "$OUT/groom.xml" --threads "$THREADS" --quiet
-fi
+groom_distance_transforms "$OUT"
 
 run() {
   local name="$1" kind="$2" extra="$3"
@@ -58,17 +44,7 @@ run() {
   mkdir -p "$dir"
   {
     echo '<?xml version="1.0" ?>'
-    echo "<number_of_particles>$PARTICLES</number_of_particles>"
-    echo "<iterations_per_split>$SPLIT_ITERATIONS</iterations_per_split>"
-    echo "<optimization_iterations>$OPT_ITERATIONS</optimization_iterations>"
-    echo '<starting_regularization>100</starting_regularization>'
-    echo '<ending_regularization>0.1</ending_regularization>'
-    echo '<relative_weighting>10</relative_weighting>'
-    echo '<initial_relative_weighting>0.05</initial_relative_weighting>'
-    echo '<procrustes_interval>10</procrustes_interval>'
-    echo '<procrustes_scaling>0</procrustes_scaling>'
-    echo '<checkpointing_interval>0</checkpointing_interval>'
-    echo '<save_init_splits>0</save_init_splits>'
+    reference_schedule "$PARTICLES" "$SPLIT_ITERATIONS" "$OPT_ITERATIONS" | grep -v '<output_dir>'
     echo '<geodesic_shortcut_report>1</geodesic_shortcut_report>'
     echo "$extra"
     echo '<output_dir>particles</output_dir>'

@@ -1,5 +1,7 @@
 # Shared steps of the time-model experiments (sourced): groom a pssm-generate cohort into
 # distance transforms and write an optimize parameter file for it.
+# shellcheck source=../common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../common.sh"
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
 BIN="${PSSM_BIN:-$root/build/bin}"
@@ -35,18 +37,7 @@ optimize_xml() {
   local dir="$1" t="$2" extra="${3:-}"
   {
     echo '<?xml version="1.0" ?>'
-    echo "<number_of_particles>$PARTICLES</number_of_particles>"
-    echo "<iterations_per_split>$SPLIT_ITERATIONS</iterations_per_split>"
-    echo "<optimization_iterations>$OPT_ITERATIONS</optimization_iterations>"
-    echo '<starting_regularization>100</starting_regularization>'
-    echo '<ending_regularization>0.1</ending_regularization>'
-    echo '<relative_weighting>10</relative_weighting>'
-    echo '<initial_relative_weighting>0.05</initial_relative_weighting>'
-    echo '<procrustes_interval>10</procrustes_interval>'
-    echo '<procrustes_scaling>0</procrustes_scaling>'
-    echo '<checkpointing_interval>0</checkpointing_interval>'
-    echo '<save_init_splits>0</save_init_splits>'
-    echo '<output_dir>particles</output_dir>'
+    reference_schedule "$PARTICLES" "$SPLIT_ITERATIONS" "$OPT_ITERATIONS"
     [ -n "$t" ] && echo "<explanatory_variable>$t</explanatory_variable>"
     echo "$extra"
     echo '<inputs>'

@@ -114,6 +114,19 @@ int LocatedSurface::locate(const Eigen::Vector3d& x, int hint) const {
   return locate(x);
 }
 
+int LocatedSurface::locateNear(const Eigen::Vector3d& x, int guess) const {
+  if (!x.allFinite()) return -1;
+  if (guess < 0 || guess >= numFaces()) return locate(x);
+  const Eigen::Vector3d a = mesh_.V.row(mesh_.F(guess, 0)), b = mesh_.V.row(mesh_.F(guess, 1)),
+                        c = mesh_.V.row(mesh_.F(guess, 2));
+  const Eigen::Vector3d w = closestPointBarycentric(x, a, b, c);
+  const double d = (w[0] * a + w[1] * b + w[2] * c - x).norm();
+  // the tree's answer is the lexicographic minimum of (distance, face) over the faces within the
+  // bound; the bound is at least the guess's distance, so it holds the global minimum
+  const ClosestPointTree::Hit h = tree_.closest(x, d * (1 + 1e-9) + 1e-300);
+  return h.primitive >= 0 ? h.primitive : locate(x);
+}
+
 SurfacePoint LocatedSurface::closestPoint(const Eigen::Vector3d& x, double* distance) const {
   SurfacePoint p;
   if (!x.allFinite()) {

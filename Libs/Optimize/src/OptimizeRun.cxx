@@ -193,8 +193,8 @@ void checkOutputs(const OptimizeSettings& s, const Parameters& params, bool init
 template <unsigned D>
 RunSummary Run<D>::execute() {
   checkOutputs(s_, params_, opt_.initializeOnly);
+  setup();  // every input (domains, landmark files) is checked before the output folder is made
   fs::create_directories(s_.outputDir);
-  setup();
   if (opt_.resume) {
     const CheckpointData c = readCheckpoint(checkpointPath());
     if (c.phaseIndex < 0 || c.phaseIndex > int(schedule_->phases().size()))

@@ -28,15 +28,26 @@ Vector SurfaceFieldFeature::values(int dom, const PointD<3>& x) const {
   return v;
 }
 
+void SurfaceFieldFeature::prepare(const ParticleSystem<3>& system) const {
+  guess_.resize(std::size_t(system.numDomains()));
+  for (int dom = 0; dom < system.numDomains(); ++dom)
+    guess_[std::size_t(dom)].resize(std::size_t(system.numParticles(system.typeOf(dom))), -1);
+}
+
 void SurfaceFieldFeature::evaluate(const ParticleSystem<3>& system, int dom, int i, Eigen::Ref<Vector> f,
                                    Eigen::Ref<Matrix> J) const {
   const SurfaceFields& F = fields(dom);
   const Vector& sc = options_.scales.at(std::size_t(system.typeOf(dom)));
   const PointD<3> x = system.localPosition(dom, i);
   const int K = F.numFields();
-  Vector v(K);
-  Matrix G(K, 3);
-  const int face = F.surface().locate(x);
+  thread_local Vector v;
+  thread_local Matrix G;
+  v.resize(K);
+  G.resize(K, 3);
+  // build() evaluates each domain on one thread, after prepare(): its guesses are its own
+  const bool guessed = std::size_t(dom) < guess_.size() && std::size_t(i) < guess_[std::size_t(dom)].size();
+  const int face = guessed ? F.surface().locateNear(x, guess_[std::size_t(dom)][std::size_t(i)]) : F.surface().locate(x);
+  if (guessed) guess_[std::size_t(dom)][std::size_t(i)] = face;
   if (face < 0) throw NumericalError("surface field feature: particle " + std::to_string(i) + " of domain " +
                                      std::to_string(dom) + " is not at a finite position");
   F.evaluate(x, face, options_.gradient, v, G);

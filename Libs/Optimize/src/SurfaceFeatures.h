@@ -30,6 +30,9 @@ public:
   int rows() const override { return rows_; }
   void evaluate(const ParticleSystem<3>& system, int dom, int i, Eigen::Ref<Vector> f,
                 Eigen::Ref<Matrix> J) const override;
+  /// Sizes the per-particle face guesses (LocatedSurface::locateNear: the located face is the
+  /// same with or without them, so runs and resumes do not depend on them).
+  void prepare(const ParticleSystem<3>& system) const override;
   /// The unscaled, untransformed field values at a local point of domain dom (for reports and tests).
   Vector values(int dom, const PointD<3>& x) const;
   const SurfaceFields& fields(int dom) const { return *fields_.at(std::size_t(dom)); }
@@ -38,6 +41,7 @@ private:
   std::vector<std::shared_ptr<const SurfaceFields>> fields_;
   Options options_;
   int rows_ = 0;
+  mutable std::vector<std::vector<int>> guess_;  // per domain, per particle: its last face
 };
 
 }  // namespace pssm

@@ -64,6 +64,10 @@ public:
   /// The hint when x projects inside the hint's face (barycentrics >= -1e-9) within half a mean
   /// edge of its plane; else locate(x).
   int locate(const Eigen::Vector3d& x, int hint) const;
+  /// Exactly locate(x), searched from a guess (the face of a point near x, e.g. the particle's
+  /// previous face): the closest-face search starts bounded by x's distance to the guess, so it
+  /// visits few tree nodes when the guess is good; any guess (or -1) gives the same answer.
+  int locateNear(const Eigen::Vector3d& x, int guess) const;
   /// The closest surface point (face + barycentrics) and its Euclidean distance from x (face -1
   /// when x is not finite).
   SurfacePoint closestPoint(const Eigen::Vector3d& x, double* distance = nullptr) const;

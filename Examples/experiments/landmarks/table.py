@@ -6,6 +6,8 @@ the cohort's common frame; the mean shape is the mean of the local particle conf
   * mean shape vs the mean generating shape: the bean whose two slots have the cohort's mean
     position and width (the generator's implicit function, body minus two ellipsoidal cutters);
     distance of each mean particle to its surface, |f| / |grad f| (voxels);
+  * the same over the slots: the mean particles within a slot width of a slot's centre line, down
+    to its floor;
   * slots present: per mean slot, the largest distance from a point of its floor (x = -18 .. 18,
     step 6) to the nearest mean particle, and the number of mean particles deep in it (more than
     half the slot depth below the body's top, within the slot's width);
@@ -101,25 +103,30 @@ def spread(mean, indices):
     return math.sqrt(sum(dist(p, c) ** 2 for p in pts) / len(pts))
 
 
-def png(path, mean, bean, title_z=True):
-    """Top (x-y) view of the mean particles, grey by height, 5 px per voxel."""
-    W, H, s = 420, 270, 5.0
+def png(path, mean, bean):
+    """Front profile: the mean particles of the slab |x| < 6 in the y-z plane (black), 8 px per
+    voxel, and the mean generating shape's profile at x = 0 (red)."""
+    W, H, s = 440, 330, 8.0
     img = bytearray([255] * (W * H * 3))
-    zs = [p[2] for p in mean]
-    z0, z1 = min(zs), max(zs)
-    for p in sorted(mean, key=lambda p: p[2]):
-        x, y = int(W / 2 + s * p[0]), int(H / 2 - s * p[1])
-        g = int(200 - 180 * (p[2] - z0) / max(1e-9, z1 - z0))
-        for dx in range(-2, 3):
-            for dy in range(-2, 3):
+
+    def put(x, y, rgb, r):
+        for dx in range(-r, r + 1):
+            for dy in range(-r, r + 1):
                 if 0 <= x + dx < W and 0 <= y + dy < H:
-                    img[3 * ((y + dy) * W + x + dx):3 * ((y + dy) * W + x + dx) + 3] = bytes([g, g, g])
-    for (yv, w) in bean.slots:  # the mean generating slots' edges, red
-        for edge in (yv - 0.5 * w, yv + 0.5 * w):
-            y = int(H / 2 - s * edge)
-            for x in range(int(W / 2 - s * bean.L), int(W / 2 + s * bean.L)):
-                if 0 <= y < H and x % 4 < 2:
-                    img[3 * (y * W + x):3 * (y * W + x) + 3] = bytes([220, 30, 30])
+                    img[3 * ((y + dy) * W + x + dx):3 * ((y + dy) * W + x + dx) + 3] = bytes(rgb)
+
+    for col in range(W):  # the generating profile: the topmost surface crossing at x = 0
+        y = (col - W / 2) / s
+        z_prev, inside_prev = 21.0, bean.f((0.0, y, 21.0)) < 0
+        for k in range(1, 420):
+            z = 21.0 - 0.1 * k
+            inside = bean.f((0.0, y, z)) < 0
+            if inside != inside_prev:
+                put(col, int(H / 2 - s * 0.5 * (z + z_prev)), (220, 30, 30), 0)
+            z_prev, inside_prev = z, inside
+    for p in mean:
+        if abs(p[0]) < 6:
+            put(int(W / 2 + s * p[1]), int(H / 2 - s * p[2]), (0, 0, 0), 1)
     raw = b"".join(b"\x00" + bytes(img[3 * W * r:3 * W * (r + 1)]) for r in range(H))
     chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xFFFFFFFF)
     with open(path, "wb") as f:
@@ -140,6 +147,10 @@ def measure(out, run, pictures=None):
     n = len(local[0])
     mean = [tuple(sum(P[j][k] for P in local) / len(local) for k in range(3)) for j in range(n)]
     dists = sorted(mean_bean.distance(p) for p in mean)
+    # over the slots: the mean particles within a slot width of a slot's centre line, above its floor
+    near_slot = [mean_bean.distance(p) for p in mean
+                 if any(abs(p[1] - y) < w and p[2] > mean_bean.top(p[0], p[1]) - mean_bean.Dp - 2 and
+                        abs(p[0]) < mean_bean.L for y, w in mean_bean.slots)]
     floor_gap, deep = [], []
     for s in range(2):
         floor_gap.append(max(nearest(mean, mean_bean.floor(s, x))[1] for x in range(-18, 19, 6)))
@@ -166,9 +177,9 @@ def measure(out, run, pictures=None):
             setup += float(m.group(1))
     if pictures:
         os.makedirs(pictures, exist_ok=True)
-        png(os.path.join(pictures, run + "_mean_top.png"), mean, mean_bean)
+        png(os.path.join(pictures, run + "_mean_profile.png"), mean, mean_bean)
     return {"run": run, "mean_d": sum(dists) / len(dists), "p95_d": dists[int(0.95 * (len(dists) - 1))],
-            "max_d": dists[-1], "floor": floor_gap, "deep": deep, "unseen": sum(unseen) / len(unseen),
+            "max_d": dists[-1], "slot_d": sum(near_slot) / max(1, len(near_slot)), "slot_n": len(near_slot), "floor": floor_gap, "deep": deep, "unseen": sum(unseen) / len(unseen),
             "unseen_max": max(unseen), "seen": sum(seen) / len(seen), "offset": sum(unseen_off) / len(unseen_off),
             "wall": float(t[0]), "cpu": float(t[1]), "setup": setup}
 
@@ -184,12 +195,13 @@ def main():
         del args[i:i + 2]
     out, runs = args[0], args[1:]
     rows = [measure(out, r, pictures) for r in runs]
-    print("| run | mean shape to mean generating shape: mean / 95% / max (vox) | slot floors to nearest mean "
+    print("| run | mean shape to mean generating shape: mean / 95% / max (vox) | the same over the slots (particles) | slot floors to nearest mean "
           "particle, slot 1 / 2 (vox) | mean particles deep in slot 1 / 2 | unseen points' spread: mean / max "
           "(vox) | landmarks' spread (vox) | wall s | CPU s | feature set-up s (all shapes) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['run']} | {r['mean_d']:.2f} / {r['p95_d']:.2f} / {r['max_d']:.2f} | {r['floor'][0]:.2f} / "
+        print(f"| {r['run']} | {r['mean_d']:.2f} / {r['p95_d']:.2f} / {r['max_d']:.2f} | {r['slot_d']:.2f} ({r['slot_n']}) | "
+              f"{r['floor'][0]:.2f} / "
               f"{r['floor'][1]:.2f} | {r['deep'][0]} / {r['deep'][1]} | {r['unseen']:.2f} / {r['unseen_max']:.2f} | "
               f"{r['seen']:.2f} | {r['wall']:.0f} | {r['cpu']:.0f} | {r['setup']:.2f} |")
     print(f"(unseen points lie on average {sum(r['offset'] for r in rows) / len(rows):.2f} vox from their nearest particle)")

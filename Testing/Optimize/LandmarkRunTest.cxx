@@ -108,6 +108,15 @@ void expectLandmarksFollowed(bool mesh) {
   EXPECT_GT(apos, 15.0);       // positions ignore where the landmarks are
   EXPECT_LT(alm, 0.3 * apos);  // the landmark features follow them
   for (const auto& f : lm.localFiles) EXPECT_EQ(readParticles(f).rows(), 64);
+  ASSERT_EQ(lm.surfaceFeatures.size(), 3u);  // the set-up is reported per domain
+  for (const auto& f : lm.surfaceFeatures) {
+    EXPECT_EQ(f.landmarks, 3);
+    EXPECT_EQ(f.landmarkPoints, 3);
+    EXPECT_GT(f.vertices, 1000);
+    EXPECT_LT(f.maxSnap, 0.2);
+    EXPECT_GT(f.setupSeconds, 0.0);
+  }
+  EXPECT_NE(readFileBytes(c.dir + "/out/optimize_summary.json").find("\"surface_features\""), std::string::npos);
 }
 
 }  // namespace
@@ -179,6 +188,38 @@ TEST(LandmarkRun, FeaAttributesAndPointDataGiveTheSameRun) {
     EXPECT_EQ(e.issues().front().format(), dir + "/z2.fea: 2 values but the mesh of " + inputs[2] + " has " +
                                                std::to_string(pssm::testing::icosphere(12, 1.0).numVertices()) +
                                                " vertices");
+  }
+}
+
+TEST(LandmarkRun, WithNormalsAndPositionsAsAttributesEachWithItsScale) {
+  const Cohort c = cohort("lm-normals", true);
+  const std::string attrs = "<mesh_based_attributes>1</mesh_based_attributes>\n<use_xyz>1</use_xyz>\n"
+                            "<use_normals>1</use_normals>\n<attribute_scales>1 1 1 10 10 10</attribute_scales>\n";
+  runXml(c.dir, inputsXml(c.inputs, kSmallSchedule + attrs));
+  const std::string without = readFileBytes(c.dir + "/out/sphere1_local.particles");
+  const RunSummary s = runXml(c.dir, inputsXml(c.inputs, kSmallSchedule + attrs + landmarkTags(c) +
+                                                            "<geodesic_landmark_scale>3</geodesic_landmark_scale>\n"));
+  EXPECT_EQ(s.surfaceFeatures.size(), 3u);
+  EXPECT_NE(readFileBytes(c.dir + "/out/sphere1_local.particles"), without);
+  runXml(c.dir, inputsXml(c.inputs, kSmallSchedule + attrs + landmarkTags(c) +
+                                        "<geodesic_landmark_scale>0</geodesic_landmark_scale>\n"));
+  // scale 0: constant feature rows change no entropy, so the run is the attributes' own
+  EXPECT_EQ(readFileBytes(c.dir + "/out/sphere1_local.particles"), without);
+}
+
+TEST(LandmarkRun, TwoDimensionalDomainsAreRefused) {
+  const std::string dir = freshDirectory("lm-2d");
+  const std::string f = dir + "/circle.nrrd";
+  writeAnalyticDT<2>(f, 32, 1.0, [](const PointD<2>& x) { return x.norm() - 8.0; });
+  std::ofstream(dir + "/l.particles") << "8 0 0\n";
+  try {
+    runXml(dir, inputsXml({f}, kSmallSchedule + "<use_geodesic_landmark_features>1</use_geodesic_landmark_features>\n"
+                                                "<landmark_files>l.particles</landmark_files>\n"));
+    FAIL() << "2D landmark features accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("geodesic landmark and per-vertex attribute features need 3D domains"),
+              std::string::npos)
+        << e.what();
   }
 }
 

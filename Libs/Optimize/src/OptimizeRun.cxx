@@ -54,6 +54,7 @@ private:
   std::unique_ptr<ParticleSystem<D>> system_;
   std::unique_ptr<Schedule<D>> schedule_;
   std::vector<std::string> logRows_;
+  std::vector<detail::SurfaceFeatureDomainInfo> featureInfo_;
 };
 
 /// The file layer's setup: domains from the inputs (DomainRegistry), constraints, transforms,
@@ -63,7 +64,7 @@ template <unsigned D>
 void Run<D>::setup() {
   system_ = detail::buildParticleSystem<D>(s_);
   schedule_ = std::make_unique<Schedule<D>>(*system_, detail::scheduleOptionsOf(s_), opt_.initializeOnly,
-                                            detail::correspondenceFeatures<D>(s_, *system_));
+                                            detail::correspondenceFeatures<D>(s_, *system_, &featureInfo_));
   schedule_->setDomainNames(detail::domainNames(s_));
   detail::markFixedLandmarks(*system_, s_);
 }
@@ -254,6 +255,11 @@ RunSummary Run<D>::execute() {
   sum.finalIntrinsicUpdates = res.last.intrinsicUpdates;
   sum.interrupted = res.interrupted;
   sum.notConverged = res.notConverged;
+  for (std::size_t dom = 0; dom < featureInfo_.size(); ++dom) {
+    const detail::SurfaceFeatureDomainInfo& f = featureInfo_[dom];
+    sum.surfaceFeatures.push_back({f.vertices, f.faces, f.landmarks, f.landmarkPoints, f.attributes, f.maxSnap, f.seconds});
+    if (f.unconvergedFields > 0) sum.notConverged.push_back({"landmark distance field (MeshFIM)", s_.inputs[dom], f.unconvergedFields});
+  }
   if (res.interrupted) return sum;
   if constexpr (D == 3) {
     for (int dom = 0; dom < system_->numDomains() && (s_.geodesics.enabled || s_.geodesics.shortcutReport); ++dom) {

@@ -125,6 +125,15 @@ void writeSummary(const std::string& path, const Parameters& params, const RunSu
                          {"final_interactions", g.interactions},
                          {"final_pairs_across_gaps", g.acrossGap},
                          {"final_interactions_across_gaps", g.acrossGapUsed}});
+  Json features = Json::array();
+  for (const auto& f : s.surfaceFeatures)
+    features.push_back({{"vertices", f.vertices},
+                        {"faces", f.faces},
+                        {"landmarks", f.landmarks},
+                        {"landmark_points", f.landmarkPoints},
+                        {"attributes", f.attributes},
+                        {"max_snap", number(f.maxSnap)},
+                        {"setup_seconds", number(f.setupSeconds)}});
   Json summary = {{"parameters", parameters},
                         {"dimension", s.dimension},
                         {"shapes", s.shapes},
@@ -139,6 +148,7 @@ void writeSummary(const std::string& path, const Parameters& params, const RunSu
                         {"final_coverage", number(s.finalCoverage)},
                         {"final_mean_sigma", number(s.finalMeanSigma)},
                         {"not_converged", notConverged}};
+  if (!s.surfaceFeatures.empty()) summary["surface_features"] = features;
   if (!s.geodesics.empty()) {
     summary["geodesics"] = geodesics;
     summary["final_geodesic_update_fraction"] =

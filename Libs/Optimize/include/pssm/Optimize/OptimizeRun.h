@@ -48,6 +48,13 @@ struct RunSummary {
     long long interactions = 0, acrossGap = 0, acrossGapUsed = 0;
   };
   std::vector<GeodesicDomainSummary> geodesics;
+  /// use_geodesic_landmark_features or per-vertex attributes: per domain, the feature surface,
+  /// the landmarks, the largest snap distance and the set-up time (docs/algorithms/landmark-features.md).
+  struct SurfaceFeatureSummary {
+    int vertices = 0, faces = 0, landmarks = 0, landmarkPoints = 0, attributes = 0;
+    double maxSnap = 0, setupSeconds = 0;
+  };
+  std::vector<SurfaceFeatureSummary> surfaceFeatures;
   long finalUpdates = 0, finalIntrinsicUpdates = 0;  ///< last iteration: updates, of those geodesic
   bool interrupted = false;  ///< stopAfterIterations reached
   std::vector<ConvergenceIssue> notConverged;  ///< solver statuses that did not hold

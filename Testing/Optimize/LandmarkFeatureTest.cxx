@@ -289,6 +289,25 @@ TEST(LandmarkSetup, BuildsOneFieldPerLabelInTheFirstShapesOrder) {
   EXPECT_NEAR(f.values(0, Vector3(0, -kR, 0))[1], 0.5 * M_PI * kR, 0.02 * M_PI * kR);
 }
 
+TEST(LandmarkSetup, PolylineCurvesAreTheDistanceToTheJoinedPoints) {
+  // a quarter of the equator as three points: as a point set the distance from its middle is to
+  // the nearest point; as a polyline to the curve through them (0 at the equator between them)
+  SetupCase c = setupCase("lm-curve", {"label,x,y,z\nc,10,0,0\nc,7.0710678,7.0710678,0\nc,0,10,0\n",
+                                       "label,x,y,z\nc,10,0,0\nc,7.0710678,7.0710678,0\nc,0,10,0\n"}, ".csv");
+  const Vector3 between = kR * Vector3(std::cos(M_PI / 8), std::sin(M_PI / 8), 0);
+  const auto points = detail::surfaceFeatures<3>(c.s, *c.ps, 1.0);
+  const double dPoints = dynamic_cast<const SurfaceFieldFeature&>(*points[0]).values(0, between)[0];
+  c.s.surfaceFeatures.polylines = true;
+  const auto line = detail::surfaceFeatures<3>(c.s, *c.ps, 1.0);
+  const double dLine = dynamic_cast<const SurfaceFieldFeature&>(*line[0]).values(0, between)[0];
+  EXPECT_NEAR(dPoints, kR * M_PI / 8, 0.1 * kR * M_PI / 8);
+  // within a mean edge of 0 (the planar front from a curve on this coarse mesh), not a sixteenth
+  // of a great circle
+  const double h = dynamic_cast<const SurfaceFieldFeature&>(*line[0]).fields(0).surface().meanEdge();
+  EXPECT_LT(dLine, h);
+  EXPECT_LT(dLine, 0.25 * dPoints);
+}
+
 TEST(LandmarkSetup, UnknownAndMissingLabelsNameFileAndLine) {
   SetupCase c = setupCase("lm-labels", {"label,x,y,z\ntip,0,0,10\nrim,10,0,0\n", "label,x,y,z\ntip,0,0,10\nrom,10,0,0\n"},
                           ".csv");

@@ -191,6 +191,38 @@ TEST(LandmarkRun, FeaAttributesAndPointDataGiveTheSameRun) {
   }
 }
 
+TEST(LandmarkRun, ImageDomainsTakeFeaAttributesOnTheirMeshFiles) {
+  const Cohort c = cohort("lm-image-fea", false);
+  std::string meshes, files;
+  for (int k = 0; k < 3; ++k) {
+    const TriangleMesh m = pssm::testing::icosphere(10, kRadius);
+    writeMesh(c.dir + "/m" + std::to_string(k) + ".ply", m);
+    meshes += "m" + std::to_string(k) + ".ply ";
+    std::ofstream o(c.dir + "/a" + std::to_string(k) + ".fea", std::ios::binary);
+    const std::uint32_t n = std::uint32_t(m.numVertices());
+    o.write(reinterpret_cast<const char*>(&n), 4);
+    for (int v = 0; v < m.numVertices(); ++v) {
+      const float a = float(m.V(v, 0) * (1 + 0.1 * k));
+      o.write(reinterpret_cast<const char*>(&a), 4);
+    }
+    files += "a" + std::to_string(k) + ".fea ";
+  }
+  const std::string attrs = "<mesh_based_attributes>1</mesh_based_attributes>\n<use_xyz>1</use_xyz>\n"
+                            "<attributes_per_domain>1</attributes_per_domain>\n<attribute_scales>1 1 1 1</attribute_scales>\n";
+  try {  // an image domain has no vertices of its own for the values
+    runXml(c.dir, inputsXml(c.inputs, kSmallSchedule + attrs + "<attribute_files>" + files + "</attribute_files>\n"));
+    FAIL() << "attributes without mesh_files accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("per-vertex attributes on an image domain need <mesh_files>"), std::string::npos)
+        << e.what();
+  }
+  const RunSummary s = runXml(c.dir, inputsXml(c.inputs, kSmallSchedule + attrs + "<attribute_files>" + files +
+                                                            "</attribute_files>\n<mesh_files>" + meshes + "</mesh_files>\n"));
+  ASSERT_EQ(s.surfaceFeatures.size(), 3u);
+  EXPECT_EQ(s.surfaceFeatures[0].attributes, 1);
+  EXPECT_EQ(s.surfaceFeatures[0].vertices, pssm::testing::icosphere(10, 1.0).numVertices());
+}
+
 TEST(LandmarkRun, WithNormalsAndPositionsAsAttributesEachWithItsScale) {
   const Cohort c = cohort("lm-normals", true);
   const std::string attrs = "<mesh_based_attributes>1</mesh_based_attributes>\n<use_xyz>1</use_xyz>\n"

@@ -47,7 +47,8 @@ void addIoTags(ParameterTable& t) {
         "per particle (the reference's general entropy; docs/algorithms/normal-entropy.md).");
   t.addNoDefault("use_xyz", T::BoolList,
                  "With mesh_based_attributes: per domain type, world positions are attributes (not given: off, "
-                 "v5.2).");
+                 "v5.2). With use_geodesic_landmark_features alone: 0 leaves the positions out of the correspondence "
+                 "for that domain type (not given: in).");
   t.addNoDefault("use_normals", T::BoolList,
                  "With mesh_based_attributes: per domain type, world unit surface normals are attributes (not "
                  "given: off).");

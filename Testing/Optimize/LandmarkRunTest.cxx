@@ -239,6 +239,16 @@ TEST(LandmarkRun, WithNormalsAndPositionsAsAttributesEachWithItsScale) {
   EXPECT_EQ(readFileBytes(c.dir + "/out/sphere1_local.particles"), without);
 }
 
+TEST(LandmarkRun, WithGeodesicInteractionsTheFeaturesShareTheGeodesicSurface) {
+  const Cohort c = cohort("lm-geo", true);
+  const RunSummary s = runXml(c.dir, inputsXml(c.inputs, kSmallSchedule + landmarkTags(c) +
+                                                            "<geodesics_enabled>1</geodesics_enabled>\n"));
+  ASSERT_EQ(s.surfaceFeatures.size(), 3u);
+  ASSERT_EQ(s.geodesics.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(s.surfaceFeatures[std::size_t(k)].vertices, s.geodesics[std::size_t(k)].vertices);
+  EXPECT_GT(s.finalIntrinsicUpdates, 0);
+}
+
 TEST(LandmarkRun, TwoDimensionalDomainsAreRefused) {
   const std::string dir = freshDirectory("lm-2d");
   const std::string f = dir + "/circle.nrrd";

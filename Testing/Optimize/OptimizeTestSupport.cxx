@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -187,7 +188,11 @@ std::string readFileBytes(const std::string& path) {
 }
 
 std::string freshDirectory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("pssm-optimize-test-" + name);
+  // one folder set per working directory (ctest runs a build tree's tests in its own): two build
+  // trees (worktrees) testing at the same time must not share /tmp/pssm-optimize-test-<name>
+  std::error_code ec;
+  const std::size_t tree = std::hash<std::string>{}(fs::current_path(ec).string()) % 1000000;
+  const fs::path dir = fs::temp_directory_path() / ("pssm-optimize-test-" + std::to_string(tree) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

@@ -84,9 +84,13 @@ TEST(GeodesicRun, ThinSlotPairsAcrossTheGapGoAwayWithGeodesics) {
   const std::string base = kGeodesicSchedule + "<geodesic_shortcut_report>1</geodesic_shortcut_report>\n";
   const RunSummary e = runXml(dir, inputsXml(inputs, base));
   const RunSummary g = runXml(dir, inputsXml(inputs, base + "<geodesics_enabled>1</geodesics_enabled>\n"));
+  // the table for every detour of 1.5x and more (the gap definition): none is used
+  const RunSummary t = runXml(dir, inputsXml(inputs, base + "<geodesics_enabled>1</geodesics_enabled>\n"
+                                                            "<geodesic_chord_tolerance>0.25</geodesic_chord_tolerance>\n"));
   ASSERT_EQ(e.geodesics.size(), 2u);
   ASSERT_EQ(g.geodesics.size(), 2u);
-  long long gapE = 0, usedE = 0, gapG = 0, usedG = 0, allE = 0, allG = 0;
+  ASSERT_EQ(t.geodesics.size(), 2u);
+  long long gapE = 0, usedE = 0, gapG = 0, usedG = 0, allE = 0, allG = 0, usedT = 0;
   for (int i = 0; i < 2; ++i) {
     gapE += e.geodesics[std::size_t(i)].acrossGap;
     usedE += e.geodesics[std::size_t(i)].acrossGapUsed;
@@ -94,16 +98,19 @@ TEST(GeodesicRun, ThinSlotPairsAcrossTheGapGoAwayWithGeodesics) {
     gapG += g.geodesics[std::size_t(i)].acrossGap;
     usedG += g.geodesics[std::size_t(i)].acrossGapUsed;
     allG += g.geodesics[std::size_t(i)].interactions;
+    usedT += t.geodesics[std::size_t(i)].acrossGapUsed;
   }
   std::cout << "[measure] slotted ellipsoids, gap 1: Euclidean run " << usedE << " of " << allE
             << " interactions across the gap (" << gapE << " pairs); geodesic run " << usedG << " of " << allG
             << " (" << gapG << " pairs); geodesic updates " << g.finalIntrinsicUpdates << " of " << g.finalUpdates
-            << "\n";
+            << "; chord tolerance 0.25: " << usedT << "\n";
   EXPECT_GT(usedE, 20);
   EXPECT_EQ(usedE, gapE);  // a Euclidean run uses every pair within its radius
-  EXPECT_EQ(usedG, 0);
-  // particles are on the distance transform's zero level set in both runs
-  for (const RunSummary* r : {&e, &g})
+  // default tolerance 1: detours between 1.5x and 2x keep the chord (measured 197 of 1454)
+  EXPECT_LT(usedG, usedE / 5);
+  EXPECT_EQ(usedT, 0);
+  // particles are on the distance transform's zero level set in every run
+  for (const RunSummary* r : {&e, &g, &t})
     for (int i = 0; i < 2; ++i) {
       const std::vector<double> v = sampleImageLinear(inputs[std::size_t(i)], readParticles(r->localFiles[std::size_t(i)]));
       for (double d : v) EXPECT_LT(std::abs(d), 0.1);

@@ -220,12 +220,13 @@ void addInternalTags(ParameterTable& t) {
         "With geodesics_enabled: the distance between two surface points from the table's vertex pairs: "
         "'trilateration' (a virtual source in each face's plane) or 'two_layer' (the chapter's two-layer "
         "barycentric interpolation).");
-  t.add("geodesic_chord_tolerance", T::Double, "0.02",
-        "With geodesics_enabled: a neighbour pair whose table distance is within this relative tolerance of the "
-        "chord (or shorter) uses the chord, one beyond twice the tolerance the table's geodesic, with a smooth blend "
-        "between. On a smooth patch the geodesic exceeds the chord by about c^2/(24 R^2), below the table's "
-        "interpolation error; across gaps and tight folds the detour is far larger. 0: the table's distance for "
-        "every pair (docs/algorithms/geodesic-interactions.md).")
+  t.add("geodesic_chord_tolerance", T::Double, "1",
+        "With geodesics_enabled: a neighbour pair whose table distance g is at most (1 + t) times the chord c (or "
+        "shorter) uses the chord; from (1 + 2t) c on the table's geodesic, with a smooth blend between. 1: the table "
+        "decides only where the surface path is a detour of 2x or more (gaps, folds); smaller values hand shorter "
+        "detours (creases, curved patches) to the table, whose interpolation error on a decimated surface is "
+        "several percent: on the coffee beans every value below 1 raised the variance outside the dominant modes "
+        "(docs/algorithms/geodesic-interactions.md). 0: the table's distance for every pair.")
       .range(0, 1);
   t.add("geodesic_shortcut_report", T::Bool, "0",
         "1: optimize_summary.json reports, per domain, the neighbour pairs within the final kernel support by "

@@ -303,10 +303,14 @@ GeodesicSurfaceDomain::GapCount GeodesicSurfaceDomain::gapInteractions(const Pos
       if (!(e < r) || !(e > 0)) continue;
       ++c.interactions;
       const int ki = keys[std::size_t(i)], kj = keys[std::size_t(j)];
-      const double d = ki < 0 || kj < 0 ? e : impl_->offset(a, ki, b, kj).norm();  // the table's detour, not the chord blend
+      if (ki < 0 || kj < 0) continue;
+      const Point table = impl_->offset(a, ki, b, kj);  // the table's detour decides what a gap is
+      const double d = table.norm();
       if (d > r && d > 1.5 * e) {
         ++c.acrossGap;
-        if (usesGap) ++c.acrossGapUsed;
+        // used: by a Euclidean update, or by a geodesic one whose pair distance (the chord blend
+        // of a detour below 1 + 2t) is within the radius
+        if (usesGap || chordBlend(a, b, table).norm() < r) ++c.acrossGapUsed;
       }
     }
   }

@@ -37,7 +37,7 @@ struct GeodesicSettings {
   int verticesPerParticle = 16;     ///< decimation target per final particle (0: never)
   std::string interpolation = "trilateration";  ///< or "two_layer"
   bool shortcutReport = false;      ///< count pairs across gaps at the end, also without geodesics
-  double chordTolerance = 0.02;     ///< pairs within this of the chord use it (GeodesicDomainOptions)
+  double chordTolerance = 1.0;      ///< pairs within this of the chord use it (GeodesicDomainOptions)
 };
 
 /// Geodesic distance-to-landmark and per-vertex scalar correspondence features (dissertation Ch. 6;

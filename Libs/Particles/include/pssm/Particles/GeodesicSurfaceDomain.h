@@ -49,8 +49,11 @@ struct GeodesicDomainOptions {
   /// by about c^2 / (24 R^2) (R the radius of curvature), far below the table's interpolation
   /// error (about 1-2% at a few edges, more on irregular decimated meshes), so there the chord is
   /// the better estimate of the geodesic; across a gap or around a tight fold the table's detour
-  /// is large and is used. 0: the table everywhere.
-  double chordTolerance = 0.02;
+  /// is large and is used. 0: the table everywhere. The default 1 leaves the table the detours of
+  /// 2x and more (gaps, folds): measured on the coffee beans, handing it shorter detours (creases,
+  /// where a decimated surface's distances err most) raised the leakage of the model every time
+  /// (docs/algorithms/geodesic-interactions.md).
+  double chordTolerance = 1.0;
 };
 
 /// What was built, for the run summary and the benchmarks.
@@ -137,6 +140,9 @@ public:
     long long acrossGap = 0;     ///< of those, across a gap
     long long acrossGapUsed = 0; ///< of those, the ones the sampling term uses (see gapInteractions)
   };
+  /// Gaps are classified by the table's distance (not the chord blend); a gap pair counts as used
+  /// in a geodesic update when its blended distance (chordBlend: the chord for a detour below
+  /// 1 + 2 chordTolerance) is within the radius.
   /// `geodesicRun`: the optimizer used this domain's distances for particle i, its neighbourhood
   /// cut at intrinsicRange(), unless no particle was within the range (then a Euclidean update,
   /// which uses its gap pairs); otherwise every gap pair is used. Pairs beyond the table count

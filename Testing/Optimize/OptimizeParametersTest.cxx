@@ -206,6 +206,16 @@ TEST(OptimizeDefaults, EveryTagRoundTripsThroughTheSettings) {
   s.attributeScales = {10, 10, 10, 1, 1, 1, 2.5, 2.5, 2.5};
   s.schedule.normalEntropy = 0.75;
   s.schedule.normalEntropyScale = 4;
+  s.geodesics.radiusFactor = 3;
+  s.geodesics.verticesPerParticle = 8;
+  s.geodesics.interpolation = "two_layer";
+  s.geodesics.shortcutReport = true;
+  s.geodesics.chordTolerance = 0.375;
+  s.surfaceFeatures.landmarkScale = 2.5;
+  s.surfaceFeatures.applyLog = true;
+  s.surfaceFeatures.polylines = true;
+  s.surfaceFeatures.snapTolerance = 0.75;
+  s.surfaceFeatures.faceGradient = true;
   const std::string xml = optimizeParametersXml(s);
   const OptimizeSettings r = optimizeSettingsFrom(parse(xml));
   OptimizeSettings expect = s;
@@ -213,6 +223,10 @@ TEST(OptimizeDefaults, EveryTagRoundTripsThroughTheSettings) {
   EXPECT_EQ(optimizeParametersXml(r), xml);
   EXPECT_DOUBLE_EQ(r.schedule.relativeWeighting, 1.0 / 3.0);
   EXPECT_EQ(r.fixedLandmarks, s.fixedLandmarks);
+  EXPECT_EQ(r.geodesics.chordTolerance, 0.375);
+  EXPECT_EQ(r.geodesics.interpolation, "two_layer");
+  EXPECT_TRUE(r.surfaceFeatures.faceGradient);
+  EXPECT_EQ(r.surfaceFeatures.snapTolerance, 0.75);
   ASSERT_EQ(r.planes[1].size(), 1u);
   EXPECT_NEAR((r.planes[1][0].normal - Vector3(0, 0, 1)).norm(), 0.0, 1e-15);
 }

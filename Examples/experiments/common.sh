@@ -1,9 +1,20 @@
 # Shared by the experiments (nonregular/, landmarks/, time-models/): sourced, with BIN and THREADS set.
 
-# groom_distance_transforms OUT: OUT/cohort/*.nrrd -> OUT/groomed/*_DT.nrrd (binarize, pad 4,
-# antialias, distance), once.
+# generate_cohort OUT TEMPLATE_XML COUNT [EXTRA_XML]: pssm-generate TEMPLATE_XML with COUNT shapes
+# (and EXTRA_XML tags) into OUT/cohort, once.
+generate_cohort() {
+  local out="$1" template="$2" count="$3" extra="${4:-}"
+  [ -f "$out/cohort/cohort.csv" ] && return 0
+  { grep -v '^<count>' "$template"
+    echo "<count>$count</count>"
+    if [ -n "$extra" ]; then echo "$extra"; fi; } > "$out/generate.xml"
+  "$BIN/pssm-generate" "$out/generate.xml" --output-dir "$out/cohort" --threads "$THREADS" --quiet
+}
+
+# groom_distance_transforms OUT [EXTRA_STEPS]: OUT/cohort/*.nrrd -> OUT/groomed/*_DT.nrrd
+# (binarize, pad 4, antialias, distance, then EXTRA_STEPS), once.
 groom_distance_transforms() {
-  local out="$1"
+  local out="$1" extra="${2:-}"
   [ -d "$out/groomed" ] && return 0
   cat > "$out/groom.xml" <<XML
 <?xml version="1.0" ?>
@@ -16,6 +27,7 @@ groom_distance_transforms() {
     <pad>4</pad>
     <antialias/>
     <distance/>
+    $extra
   </steps>
 </groom>
 XML

@@ -30,11 +30,7 @@ OUT="$(cd "$OUT" && pwd)"
 source "$here/../common.sh"
 
 echo "== generate: $COUNT two-slot coffee beans with landmarks"
-if [ ! -f "$OUT/cohort/cohort.csv" ]; then
-  { grep -v '^<count>' "$root/Testing/Generate/data/dissertation/coffee_beans_two_slots.xml"
-    echo "<count>$COUNT</count>"; } > "$OUT/generate.xml"
-  "$BIN/pssm-generate" "$OUT/generate.xml" --output-dir "$OUT/cohort" --threads "$THREADS" --quiet
-fi
+generate_cohort "$OUT" "$root/Testing/Generate/data/dissertation/coffee_beans_two_slots.xml" "$COUNT"
 
 echo "== groom: distance transforms"
 groom_distance_transforms "$OUT"

@@ -27,13 +27,7 @@ OUT="$(cd "$OUT" && pwd)"
 source "$here/../common.sh"
 
 echo "== generate: $COUNT one-slot coffee beans (segmentations and .ply surfaces)"
-if [ ! -f "$OUT/cohort/cohort.csv" ]; then
-  { grep -v '^<count>' "$root/Testing/Generate/data/dissertation/coffee_beans_one_slot.xml"
-    echo "<count>$COUNT</count>"
-    echo '<write_meshes>1</write_meshes>'
-    echo '<mesh_extension>.ply</mesh_extension>'; } > "$OUT/generate.xml"
-  "$BIN/pssm-generate" "$OUT/generate.xml" --output-dir "$OUT/cohort" --threads "$THREADS" --quiet
-fi
+generate_cohort "$OUT" "$root/Testing/Generate/data/dissertation/coffee_beans_one_slot.xml" "$COUNT" '<write_meshes>1</write_meshes><mesh_extension>.ply</mesh_extension>'
 
 echo "== groom: distance transforms"
 groom_distance_transforms "$OUT"

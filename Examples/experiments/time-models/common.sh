@@ -10,26 +10,9 @@ PARTICLES="${PSSM_PARTICLES:-256}"
 SPLIT_ITERATIONS="${PSSM_SPLIT_ITERATIONS:-100}"
 OPT_ITERATIONS="${PSSM_OPT_ITERATIONS:-300}"
 
-# groom DIR: DIR/cohort/*.nrrd -> DIR/groomed/*_DT.nrrd (one frame for all: the tori share the origin)
-groom() {
-  local dir="$1"
-  cat > "$dir/groom.xml" <<XML
-<?xml version="1.0" ?>
-<groom>
-  <input_dir>cohort</input_dir>
-  <input_glob>*.nrrd</input_glob>
-  <output_dir>groomed</output_dir>
-  <steps>
-    <binarize/>
-    <pad>4</pad>
-    <antialias/>
-    <distance/>
-    <blur><sigma>1</sigma></blur>
-  </steps>
-</groom>
-XML
-  "$BIN/pssm-groom" "$dir/groom.xml" --threads "$THREADS" --quiet
-}
+# groom DIR: DIR/cohort/*.nrrd -> DIR/groomed/*_DT.nrrd, blurred (one frame for all: the tori share
+# the origin)
+groom() { groom_distance_transforms "$1" '<blur><sigma>1</sigma></blur>'; }
 
 # optimize_xml DIR T_VALUES [EXTRA_XML]: DIR/optimize.xml over DIR/groomed/*_DT.nrrd (sorted, the
 # cohort's order) with <explanatory_variable> T_VALUES (empty: the mean model)
